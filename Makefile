@@ -1,0 +1,29 @@
+# Two commands a user needs: `make reproduce` and `make test`. Both set themselves up.
+PYTHON ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+
+.PHONY: setup test reproduce lint clean
+
+setup: $(STAMP)
+
+# Reinstall only when the dependency pins change.
+$(STAMP): pyproject.toml
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+	$(BIN)/python -m pip install --quiet -e '.[dev]'
+	$(BIN)/python -m pip check
+	touch $(STAMP)
+
+lint: setup
+	$(BIN)/ruff check .
+
+test: setup lint
+	$(BIN)/pytest -q
+
+reproduce: setup
+	$(BIN)/suctionbench reproduce --profile quick
+
+clean:
+	rm -rf $(VENV) hand_description/build .pytest_cache .ruff_cache

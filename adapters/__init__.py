@@ -1,0 +1,25 @@
+"""Engine adapters behind one Protocol (`adapters.base.EngineAdapter`).
+
+`ENGINES` is the one registry, read by the CLI, the schema and the tests. Entries are lazy
+`"module:Class"` strings so that importing it imports no engine. Adding an engine touches its
+adapter module, one line here and one dependency line in `pyproject.toml`.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+ENGINES: dict[str, str] = {
+    "mujoco": "adapters.mujoco:MujocoAdapter",
+    "pybullet": "adapters.pybullet:PybulletAdapter",
+    "dart": "adapters.dart:DartAdapter",
+}
+
+
+def make_adapter(engine: str, solver: dict[str, Any] | None = None):
+    """A fresh adapter for `engine`, with solver overrides; `ValueError` for an unknown name."""
+    from adapters.base import resolve
+
+    if engine not in ENGINES:
+        raise ValueError(f"unknown engine {engine!r}; valid: {', '.join(ENGINES)}")
+    return resolve(ENGINES[engine])(solver=solver)

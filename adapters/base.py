@@ -1,0 +1,107 @@
+"""The one interface every engine adapter implements, in physical terms and harness types.
+
+Adapters translate; they hold no physics. Every force law lives in `harness.physics` and every
+hand law in `harness.hand`, and reaches the engine through `set_joint_torques` and `apply_force`.
+Callers never see an engine handle and never branch on the engine.
+
+Conventions shared by all adapters:
+    * world frame = grasp frame (`harness.scene`); SI units; quaternions are (w, x, y, z);
+    * joints are addressed by the names in `scene.hand.joint_names`, in that order, whatever
+      order the engine keeps them in (DART and Pinocchio sort by name, MuJoCo and PyBullet
+      follow the file);
+    * `set_joint_torques` and `apply_force` act during the next `step()` only;
+    * after `build`, `reset` and `step`, every query describes the current state (MuJoCo needs
+      `mj_step1`/`mj_step2` for that);
+    * a contact's friction is the pair's μ, exactly, whatever the engine's combination rule.
+"""
+
+from __future__ import annotations
+
+from typing import Any, ClassVar, Protocol, runtime_checkable
+
+import numpy as np
+
+from harness.scene import BodyState, Capabilities, Contact, Scene
+
+
+class DivergenceError(RuntimeError):
+    """The simulation blew up (NaN or runaway state); trials record it as an outcome."""
+
+
+@runtime_checkable
+class EngineAdapter(Protocol):
+    """A physics engine seen through harness types."""
+
+    name: ClassVar[str]
+
+    def build(self, scene: Scene) -> None:
+        """Create the world: the hand from its URDF, the bodies, friction, time step, gravity."""
+
+    def reset(self) -> None:
+        """Return to the state right after `build` (time 0)."""
+
+    def step(self) -> None:
+        """Advance one time step, applying the torques and forces set since the last step."""
+
+    @property
+    def time_s(self) -> float:
+        """Simulated time since `build` or `reset`."""
+
+    def engine_version(self) -> str:
+        """The engine's version string."""
+
+    def solver_settings(self) -> dict[str, Any]:
+        """The solver settings in use (defaults merged with overrides), for the results."""
+
+    def capabilities(self) -> Capabilities:
+        """What the engine does natively."""
+
+    def link_names(self) -> tuple[str, ...]:
+        """Every hand link the engine kept (fixed links included), in URDF order."""
+
+    def joint_state(self) -> tuple[np.ndarray, np.ndarray]:
+        """Joint positions (rad) and velocities (rad/s) in `scene.hand.joint_names` order."""
+
+    def set_joint_state(self, q: np.ndarray, qd: np.ndarray) -> None:
+        """Set joint positions and velocities (same order), updating kinematics."""
+
+    def set_joint_torques(self, tau: np.ndarray) -> None:
+        """Joint torques (N m) for the next step, same order."""
+
+    def frame_poses(self) -> tuple[np.ndarray, np.ndarray]:
+        """World positions (F, 3) and rotations (F, 3, 3) of `scene.hand.frame_names`."""
+
+    def link_poses(self, names: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray]:
+        """World positions (N, 3) and rotations (N, 3, 3) of hand link frames (not COMs)."""
+
+    def body_state(self, name: str) -> BodyState:
+        """Pose and COM twist of a scene body."""
+
+    def set_body_state(self, name: str, state: BodyState) -> None:
+        """Teleport a free body (pose and twist)."""
+
+    def apply_force(
+        self,
+        target: str,
+        force_n: np.ndarray,
+        point_m: np.ndarray,
+        torque_nm: np.ndarray | None = None,
+    ) -> None:
+        """Add a world force at a world point (and a free torque) on a body or hand link."""
+
+    def contacts(self) -> list[Contact]:
+        """Active contacts with a positive normal force, named by body or hand link."""
+
+    def set_pair_friction(self, body_a: str, body_b: str, mu: float) -> None:
+        """Set the Coulomb μ of a pair (`"hand"` for every hand link) from now on."""
+
+    def diverged(self) -> bool:
+        """True when the state holds NaN or inf or runs away."""
+
+
+def resolve(spec: str) -> type:
+    """Import a `"module:Class"` string lazily (importing the registry imports no engine)."""
+    import importlib
+
+    module_name, _, class_name = spec.partition(":")
+    return getattr(importlib.import_module(module_name), class_name)

@@ -1,0 +1,1 @@
+"""Engine-independent core of suctionbench: physics, hand, trials, experiments, scoring."""

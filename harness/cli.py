@@ -1,0 +1,182 @@
+"""The `suctionbench` command line.
+
+Exit codes (DESIGN.md): 0 ok, 1 a failed grasp or failed claims, 2 bad input (one clear line,
+no traceback, nothing written), 3 engine or run failure.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from pathlib import Path
+
+from adapters import ENGINES
+
+EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_ENGINE = 0, 1, 2, 3
+
+
+class BadInput(Exception):
+    """A user error: reported as one line, exit code 2."""
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str):  # one clear line, exit 2 (argparse's own convention too)
+        self.exit(EXIT_BAD_INPUT, f"{self.prog}: error: {message}\n")
+
+
+def _key_value(text: str) -> tuple[str, str]:
+    if "=" not in text:
+        raise argparse.ArgumentTypeError(f"expected NAME=VALUE, got {text!r}")
+    key, value = text.split("=", 1)
+    return key.strip(), value.strip()
+
+
+def _positive(text: str) -> float:
+    value = float(text)
+    if not (math.isfinite(value) and value > 0.0):
+        raise argparse.ArgumentTypeError(f"must be a positive number, got {text!r}")
+    return value
+
+
+def _finite(text: str) -> float:
+    value = float(text)
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"must be a finite number, got {text!r}")
+    return value
+
+
+def _cmd_hand_export(args) -> int:
+    from harness.hand_model import export
+
+    try:
+        out = export(args.format, Path(args.out), dict(args.arg or []))
+    except ValueError as exc:
+        raise BadInput(str(exc)) from None
+    print(f"wrote {out}")
+    return EXIT_OK
+
+
+def _cmd_trial(args) -> int:
+    from harness.trial import AcquisitionTrial, ObjectParams, run_acquisition
+
+    if args.object == "cylinder":
+        if args.length_m is None:
+            raise BadInput("--length-m is required for a cylinder")
+        dims = (("radius_m", 0.5 * args.diameter_m), ("length_m", args.length_m))
+    else:
+        dims = (("radius_m", 0.5 * args.diameter_m),)
+    trial = AcquisitionTrial(
+        engine=args.engine,
+        condition=args.condition,
+        object=ObjectParams(shape=args.object, dims=dims, mass_kg=args.mass_kg),
+        x_m=args.x_m,
+        y_m=args.y_m,
+        tilt_deg=args.tilt_deg,
+        pump_scale=args.pump_scale,
+    )
+    recorder = None
+    if args.mcap:
+        from harness.mcap_log import TrialRecorder
+
+        recorder = TrialRecorder.for_single_trial(Path(args.mcap), trial)
+    try:
+        result = run_acquisition(trial, recorder=recorder)
+    except ImportError as exc:
+        print(f"suctionbench: engine {args.engine!r} is not available: {exc}", file=sys.stderr)
+        return EXIT_ENGINE
+    finally:
+        if recorder is not None:
+            recorder.close()
+    report = {"engine": args.engine, **result.to_dict()}
+    if args.json:
+        print(json.dumps(report, default=_json_default))
+    else:
+        pos = ", ".join(f"{x:+.4f}" for x in result.final_position_m)
+        print(
+            f"{args.engine} {result.engine_version}: {result.outcome} "
+            f"(object at [{pos}] m after {result.sim_time_s:.3f} s simulated, "
+            f"{result.wall_time_s:.2f} s wall; peak suction {result.peak_suction_n:.3f} N, "
+            f"peak drag {result.peak_drag_n:.4f} N)"
+        )
+    if result.outcome == "diverged":
+        return EXIT_ENGINE
+    return EXIT_OK if result.success else EXIT_FAILED
+
+
+def _json_default(value):
+    if isinstance(value, float) and math.isnan(value):
+        return None
+    if hasattr(value, "tolist"):
+        return value.tolist()
+    return str(value)
+
+
+def _cmd_reproduce(args) -> int:
+    from harness.reproduce import reproduce
+
+    return reproduce(profile=args.profile, engines=args.engines, out=args.out)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of every subcommand."""
+    parser = _Parser(prog="suctionbench", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
+
+    hand = sub.add_parser("hand", help="the hand description")
+    hand_sub = hand.add_subparsers(dest="hand_command", required=True, parser_class=_Parser)
+    exp = hand_sub.add_parser("export", help="write the compiled hand (xacrodoc, no ROS)")
+    exp.add_argument("--format", choices=("urdf", "mjcf"), required=True)
+    exp.add_argument("--out", required=True, help="output file")
+    exp.add_argument(
+        "--arg", action="append", type=_key_value, metavar="NAME=VALUE", help="xacro argument"
+    )
+    exp.set_defaults(func=_cmd_hand_export)
+
+    trial = sub.add_parser("trial", help="run one grasp-acquisition trial (Sec. IV)")
+    trial.add_argument("--engine", choices=tuple(ENGINES), required=True)
+    trial.add_argument("--object", choices=("cylinder", "sphere"), default="cylinder")
+    trial.add_argument("--diameter-m", type=_positive, default=0.048)
+    trial.add_argument("--length-m", type=_positive, default=0.1)
+    trial.add_argument("--mass-kg", type=_positive, default=0.110)
+    trial.add_argument("--x-m", type=_finite, default=0.0)
+    trial.add_argument("--y-m", type=_finite, default=0.0)
+    trial.add_argument("--tilt-deg", type=_finite, default=0.0)
+    trial.add_argument("--pump-scale", type=_finite, default=1.0)
+    trial.add_argument(
+        "--condition", choices=("no_hydro", "drag", "drag_suction"), default="drag_suction"
+    )
+    trial.add_argument("--json", action="store_true", help="print one JSON object")
+    trial.add_argument("--mcap", help="record the trial to this MCAP file")
+    trial.set_defaults(func=_cmd_trial)
+
+    rep = sub.add_parser("reproduce", help="run every paper experiment, score, report")
+    rep.add_argument("--profile", choices=("quick", "paper", "ci"), default="quick")
+    rep.add_argument(
+        "--engines",
+        type=lambda s: tuple(e.strip() for e in s.split(",") if e.strip()),
+        default=tuple(ENGINES),
+        help="comma-separated engines (default: all)",
+    )
+    rep.add_argument("--out", default=None, help="output directory")
+    rep.set_defaults(func=_cmd_reproduce)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point of the console script."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return args.func(args)
+    except BadInput as exc:
+        print(f"suctionbench: error: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except KeyboardInterrupt:
+        print("suctionbench: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,106 @@
+"""The RSRX hand compiled from its one xacro, cached, and described by name.
+
+`compile_urdf` turns `hand_description/rsrx_hand.urdf.xacro` into URDF with xacrodoc (no ROS)
+and caches it under `hand_description/build/`, keyed by a hash of the xacro and its arguments,
+written atomically so parallel workers never read half a file.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import tempfile
+import xml.etree.ElementTree as ET
+from functools import lru_cache
+from pathlib import Path
+
+from harness.scene import HandSpec
+
+HAND_DIR = Path(__file__).resolve().parents[1] / "hand_description"
+XACRO_PATH = HAND_DIR / "rsrx_hand.urdf.xacro"
+BUILD_DIR = HAND_DIR / "build"
+FINGERS = ("left_rear", "left_front", "right_rear", "right_front")
+
+
+def xacro_defaults() -> dict[str, str]:
+    """The xacro's arguments and their default values, read from the file."""
+    root = ET.parse(XACRO_PATH).getroot()
+    return {
+        el.get("name"): el.get("default")
+        for el in root
+        if el.tag.endswith("arg") and el.get("default") is not None
+    }
+
+
+def _check_args(args: dict[str, str]) -> None:
+    known = xacro_defaults()
+    for name in args:
+        if name not in known:
+            raise ValueError(f"unknown hand argument {name!r}; valid: {', '.join(sorted(known))}")
+
+
+def compile_urdf(args: dict[str, str | float | int] | None = None) -> Path:
+    """Compile the hand with xacro arguments; returns the cached URDF path."""
+    from xacrodoc import XacroDoc
+
+    subargs = {k: str(v) for k, v in sorted((args or {}).items())}
+    _check_args(subargs)
+    key = hashlib.sha256(
+        XACRO_PATH.read_bytes() + json.dumps(subargs, sort_keys=True).encode()
+    ).hexdigest()[:16]
+    out = BUILD_DIR / f"rsrx_hand_{key}.urdf"
+    if out.exists():
+        return out
+    BUILD_DIR.mkdir(parents=True, exist_ok=True)
+    text = XacroDoc.from_file(str(XACRO_PATH), subargs=subargs).to_urdf_string()
+    fd, tmp = tempfile.mkstemp(dir=BUILD_DIR, suffix=".urdf.tmp")
+    with os.fdopen(fd, "w") as f:
+        f.write(text)
+    os.replace(tmp, out)
+    return out
+
+
+@lru_cache(maxsize=16)
+def _describe(urdf_path: str) -> HandSpec:
+    root = ET.parse(urdf_path).getroot()
+    links = tuple(el.get("name") for el in root.findall("link"))
+    revolute = [el for el in root.findall("joint") if el.get("type") == "revolute"]
+    joints = tuple(el.get("name") for el in revolute)
+    frames = tuple(f"{finger}_orifice" for finger in FINGERS)
+    parents = {
+        el.find("child").get("link"): el.find("parent").get("link") for el in root.findall("joint")
+    }
+    distal = tuple(parents[frame] for frame in frames)
+    return HandSpec(
+        urdf_path=urdf_path,
+        joint_names=joints,
+        link_names=links,
+        frame_names=frames,
+        distal_link_names=distal,
+        joint_lower_rad=tuple(float(el.find("limit").get("lower")) for el in revolute),
+        joint_upper_rad=tuple(float(el.find("limit").get("upper")) for el in revolute),
+    )
+
+
+def hand_spec(args: dict[str, str | float | int] | None = None) -> HandSpec:
+    """The compiled hand: URDF path and its joint, link, orifice and distal-link names."""
+    return _describe(str(compile_urdf(args)))
+
+
+def export(fmt: str, out: Path, args: dict[str, str] | None = None) -> Path:
+    """Write the compiled hand as `urdf` or `mjcf` (MuJoCo's own URDF importer, via xacrodoc)."""
+    from xacrodoc import XacroDoc
+
+    subargs = {k: str(v) for k, v in (args or {}).items()}
+    _check_args(subargs)
+    doc = XacroDoc.from_file(str(XACRO_PATH), subargs=subargs)
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    if fmt == "urdf":
+        doc.to_urdf_file(str(out), compare_existing=False)
+    elif fmt == "mjcf":
+        doc.to_mjcf_file(str(out))
+    else:
+        raise ValueError(f"unknown format {fmt!r}; valid: urdf, mjcf")
+    return out

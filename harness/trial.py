@@ -1,0 +1,314 @@
+"""The grasp-acquisition trial of Sec. IV, identical in every engine.
+
+Hand fixed; a neutrally buoyant object placed at (x, y) in the grasping plane (origin at the
+palm centre with the object touching the palm, x across the palm, y away from it), optionally
+tilted about +x (Sec. IV-D); the tendons close the hand in about 1 s, then hold; the outcome is
+classified from contacts and object motion.
+
+Outcomes (checked in this order, at the end of the hold):
+    diverged          the state held NaN/inf or ran away (object faster than 20 m/s or 5 m away);
+    power_grasp       object at rest (< 5 cm/s), touched by fingers of both sides, and by three
+                      or more fingers or by the palm;
+    two_finger_grasp  object at rest, held by exactly two fingers of opposite sides, not only by
+                      the fingertips (Sec. IV-D, Fig. 11's red asterisks);
+    pinch             object at rest, held by distal phalanges only, both sides;
+    pushed_away       the fingers touched the object but it is not held;
+    missed            no finger ever touched the object.
+Success (the grasp region of Figs. 7-11) is `power_grasp` or `two_finger_grasp`: the object
+"pulled into a stable grasp".
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import asdict, dataclass, field
+from typing import Any
+
+import numpy as np
+
+from harness.geometry import make_body, quat_about_x, quat_to_matrix
+from harness.hand import HandMechanics, TendonHand
+from harness.hand_model import FINGERS, hand_spec
+from harness.physics import Orifice, Pump, SuctionModel, friction_coefficient
+from harness.scene import PairFriction, Scene
+from harness.water import WaterForces
+
+CONDITIONS = ("no_hydro", "drag", "drag_suction")
+OUTCOMES = ("power_grasp", "two_finger_grasp", "pinch", "pushed_away", "missed", "diverged")
+SUCCESS = frozenset({"power_grasp", "two_finger_grasp"})
+
+_REST_SPEED_MS = 0.05
+_RUNAWAY_SPEED_MS = 20.0
+_RUNAWAY_DISTANCE_M = 5.0
+_CONTACT_SAMPLE_STEPS = 10
+_FINAL_WINDOW_S = 0.1
+
+
+@dataclass(frozen=True)
+class ObjectParams:
+    """The grasped object: shape, dimensions (SI, by name), mass and buoyancy."""
+
+    shape: str = "cylinder"
+    dims: tuple[tuple[str, Any], ...] = (("radius_m", 0.024), ("length_m", 0.1))
+    mass_kg: float = 0.110
+    neutrally_buoyant: bool = True
+    material: str = "acrylic"
+
+    def dims_dict(self) -> dict[str, Any]:
+        """The dimensions as a dict."""
+        return {k: (list(v) if isinstance(v, tuple) else v) for k, v in self.dims}
+
+    def half_width_m(self) -> float:
+        """Extent of the object along y from its centre when placed (touching the palm)."""
+        d = self.dims_dict()
+        if self.shape in ("cylinder", "sphere"):
+            return d["radius_m"]
+        if self.shape == "box":
+            return d["half_extents_m"][1]
+        raise ValueError(f"acquisition trials take cylinder, sphere or box, not {self.shape!r}")
+
+
+@dataclass(frozen=True)
+class AcquisitionTrial:
+    """One acquisition trial: a pure, hashable record (engine × condition × sweep point)."""
+
+    engine: str
+    condition: str = "drag_suction"
+    object: ObjectParams = field(default_factory=ObjectParams)
+    x_m: float = 0.0
+    y_m: float = 0.0
+    tilt_deg: float = 0.0
+    max_flow_m3s: float = Pump().max_flow_m3s
+    max_force_n: float = Pump().max_force_n
+    pump_scale: float = 1.0
+    orifice_diameter_m: float = Orifice().diameter_m
+    pad_width_m: float = Orifice().pad_width_m
+    medium: str = "water"
+    friction_state: str = "static"
+    friction_under_suction: bool = False
+    timestep_s: float = 1e-3
+    close_time_s: float = 1.0
+    hold_time_s: float = 0.5
+    hand_args: tuple[tuple[str, str], ...] = ()
+    mechanics: tuple[tuple[str, Any], ...] = ()
+    solver: tuple[tuple[str, Any], ...] = ()
+    seed: int = 0
+
+    def __post_init__(self):
+        if self.condition not in CONDITIONS:
+            raise ValueError(f"unknown condition {self.condition!r}; valid: {', '.join(CONDITIONS)}")
+
+    def suction_model(self) -> SuctionModel | None:
+        """The fingertip suction law of this trial, None without suction."""
+        if self.condition != "drag_suction":
+            return None
+        pump = Pump(self.max_flow_m3s, self.max_force_n).scaled(self.pump_scale)
+        return SuctionModel(pump, Orifice(self.orifice_diameter_m, self.pad_width_m))
+
+
+@dataclass
+class TrialResult:
+    """What one trial produced; flat fields become the columns of `trials.parquet`."""
+
+    outcome: str
+    success: bool
+    sim_time_s: float
+    steps: int
+    wall_time_s: float
+    final_position_m: list[float]
+    finger_contacts: dict[str, int]
+    palm_contact: bool
+    peak_suction_n: float
+    peak_drag_n: float
+    engine_version: str
+    solver_settings: dict[str, Any]
+    closing_time_s: float = math.nan
+    max_tension_n: float = math.nan
+    message: str = ""
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready dict."""
+        return asdict(self)
+
+
+def build_scene(trial: AcquisitionTrial) -> tuple[Scene, Any]:
+    """The scene of an acquisition trial and the hand description."""
+    hand = hand_spec(dict(trial.hand_args))
+    obj = trial.object
+    centre = (trial.x_m, obj.half_width_m() + trial.y_m, 0.0)
+    body = make_body(
+        "object",
+        obj.shape,
+        obj.dims_dict(),
+        obj.mass_kg,
+        position_m=centre,
+        quat_wxyz=quat_about_x(math.radians(trial.tilt_deg)),
+        neutrally_buoyant=obj.neutrally_buoyant,
+    )
+    mu = friction_coefficient(obj.material, trial.medium, trial.friction_state)
+    scene = Scene(
+        bodies=(body,),
+        hand=hand,
+        timestep_s=trial.timestep_s,
+        friction=(PairFriction("hand", "object", mu),),
+    )
+    return scene, hand
+
+
+def _finger_of(link: str) -> str | None:
+    for finger in FINGERS:
+        if link.startswith(finger + "_"):
+            return finger
+    return None
+
+
+def classify(
+    diverged: bool,
+    at_rest: bool,
+    touching: dict[str, set[str]],
+    palm: bool,
+    ever_touched: bool,
+) -> str:
+    """The outcome of a trial from its final contacts and motion (module docstring).
+
+    Args:
+        diverged: the simulation blew up.
+        at_rest: the object's final speed is below 5 cm/s.
+        touching: finger -> set of its links touching the object at the end of the hold.
+        palm: the palm touches the object at the end.
+        ever_touched: a finger touched the object at some time.
+    """
+    if diverged:
+        return "diverged"
+    sides = {finger.split("_")[0] for finger in touching}
+    if at_rest and len(sides) == 2:
+        only_tips = all(links <= {f"{f}_p3"} for f, links in touching.items())
+        if len(touching) >= 3 or palm:
+            return "power_grasp"
+        if only_tips:
+            return "pinch"
+        return "two_finger_grasp"
+    return "pushed_away" if ever_touched else "missed"
+
+
+def run_acquisition(trial: AcquisitionTrial, recorder=None) -> TrialResult:
+    """Run one acquisition trial; never raises for a simulation that blows up."""
+    from adapters import make_adapter
+
+    wall_start = time.perf_counter()
+    scene, hand = build_scene(trial)
+    adapter = make_adapter(trial.engine, dict(trial.solver) or None)
+    adapter.build(scene)
+    mechanics = HandMechanics.load(**dict(trial.mechanics))
+    tendon = TendonHand(hand, mechanics, closing_time_s=trial.close_time_s)
+    q_open = np.asarray(hand.joint_lower_rad)
+    adapter.set_joint_state(q_open, np.zeros_like(q_open))
+    condition = trial.condition
+    water = None
+    if condition != "no_hydro":
+        water = WaterForces(
+            scene.body("object"), hand.distal_link_names, trial.suction_model(), drag=True
+        )
+    mu_water = scene.pair_mu("hand", "object")
+    mu_suction = friction_coefficient(trial.object.material, "suction", trial.friction_state)
+    dt = trial.timestep_s
+    n_steps = int(round((trial.close_time_s + trial.hold_time_s) / dt))
+    final_window = int(round(_FINAL_WINDOW_S / dt))
+    start = np.asarray(scene.body("object").position_m)
+    peak_suction = peak_drag = 0.0
+    ever_touched = False
+    touching: dict[str, set[str]] = {}
+    palm = False
+    closed_at = math.nan
+    diverged = False
+    message = ""
+    step = 0
+    try:
+        for step in range(n_steps):
+            t = step * dt
+            q, qd = adapter.joint_state()
+            adapter.set_joint_torques(tendon.torques(t, q, qd))
+            state = adapter.body_state("object")
+            if water is not None:
+                rotation = quat_to_matrix(state.quat_wxyz)
+                frames = adapter.frame_poses() if water.suction is not None else None
+                water.apply(adapter, state, rotation, frames)
+                peak_drag = max(peak_drag, water.drag_n)
+                if water.suction is not None:
+                    peak_suction = max(peak_suction, float(water.suction_n.max()))
+                    if trial.friction_under_suction:
+                        engaged = bool(np.any(water.gap_m <= 0.0))
+                        adapter.set_pair_friction(
+                            "hand", "object", mu_suction if engaged else mu_water
+                        )
+            if recorder is not None:
+                recorder.record(t, adapter, state, water)
+            adapter.step()
+            if step % _CONTACT_SAMPLE_STEPS == 0 or step >= n_steps - final_window:
+                if adapter.diverged() or _runaway(state, start):
+                    diverged = True
+                    message = f"diverged at t = {t:.3f} s"
+                    break
+                contacts = _object_contacts(adapter.contacts())
+                if contacts:
+                    ever_touched = ever_touched or any(_finger_of(c) for c in contacts)
+                if step >= n_steps - final_window:
+                    for link in contacts:
+                        finger = _finger_of(link)
+                        if finger is not None:
+                            touching.setdefault(finger, set()).add(link)
+                        elif link == "palm":
+                            palm = True
+            if math.isnan(closed_at):
+                excursion = tendon.routing @ (q - q_open)
+                shut = (excursion >= 0.95 * tendon.full_excursion_m) | (
+                    tendon.tension_n >= tendon.max_tension_n
+                )
+                if np.all(shut):
+                    closed_at = t
+    except (FloatingPointError, ValueError, RuntimeError) as exc:
+        diverged = True
+        message = f"engine failure at step {step}: {exc}"
+    final = adapter.body_state("object")
+    speed = float(np.linalg.norm(final.linear_velocity_ms))
+    if not np.all(np.isfinite(final.position_m)):
+        diverged = True
+    outcome = classify(diverged, speed < _REST_SPEED_MS, touching, palm, ever_touched)
+    counts = {finger: len(touching.get(finger, ())) for finger in FINGERS}
+    return TrialResult(
+        outcome=outcome,
+        success=outcome in SUCCESS,
+        sim_time_s=(step + 1) * dt,
+        steps=step + 1,
+        wall_time_s=time.perf_counter() - wall_start,
+        final_position_m=[float(x) for x in final.position_m],
+        finger_contacts=counts,
+        palm_contact=palm,
+        peak_suction_n=peak_suction,
+        peak_drag_n=peak_drag,
+        engine_version=adapter.engine_version(),
+        solver_settings=adapter.solver_settings(),
+        closing_time_s=closed_at,
+        max_tension_n=tendon.max_tension_n,
+        message=message,
+    )
+
+
+def _runaway(state, start: np.ndarray) -> bool:
+    v = state.linear_velocity_ms
+    p = state.position_m
+    if not (np.all(np.isfinite(v)) and np.all(np.isfinite(p))):
+        return True
+    return bool(v @ v > _RUNAWAY_SPEED_MS**2 or np.sum((p - start) ** 2) > _RUNAWAY_DISTANCE_M**2)
+
+
+def _object_contacts(contacts) -> set[str]:
+    """Names of the hand links touching the object."""
+    names = set()
+    for c in contacts:
+        if c.body_a == "object":
+            names.add(c.body_b)
+        elif c.body_b == "object":
+            names.add(c.body_a)
+    return names
