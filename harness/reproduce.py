@@ -17,17 +17,24 @@ def reproduce(profile: str = "quick", engines=("mujoco", "pybullet", "dart"), ou
     from harness.trial import AcquisitionTrial, run_acquisition
 
     model = SuctionModel()
-    print(f"profile {profile}: suction law eq. (5): delta_t = {model.transition_distance_m * 1e3:.3f} mm, "
-          f"F(0) = {float(model.force(0.0)):.2f} N")
+    print(
+        f"profile {profile}: suction law eq. (5): delta_t = {model.transition_distance_m * 1e3:.3f} mm, "
+        f"F(0) = {float(model.force(0.0)):.2f} N"
+    )
     failures = 0
     for engine in engines:
         for label, x_m, expect in (("centred tube", 0.0, True), ("tube 30 cm away", 0.3, False)):
             result = run_acquisition(AcquisitionTrial(engine=engine, x_m=x_m))
             ok = result.success == expect
             failures += not ok
-            print(f"  {engine:9s} {label:16s} -> {result.outcome:16s} "
-                  f"({result.wall_time_s:.1f} s wall) {'ok' if ok else 'UNEXPECTED'}")
-    print("not there yet: the YAML experiments (pvc_tube_grid, mass_sweep, pump_sweep, tilt_5deg, "
-          "triangle_pinch, pinch_map, friction_table), scoring against "
-          "results/published/stuart2019.yaml and the report.", file=sys.stderr)
+            print(
+                f"  {engine:9s} {label:16s} -> {result.outcome:16s} "
+                f"({result.wall_time_s:.1f} s wall) {'ok' if ok else 'UNEXPECTED'}"
+            )
+    print(
+        "not there yet: the YAML experiments (pvc_tube_grid, mass_sweep, pump_sweep, tilt_5deg, "
+        "triangle_pinch, pinch_map, friction_table), scoring against "
+        "results/published/stuart2019.yaml and the report.",
+        file=sys.stderr,
+    )
     return 0 if failures == 0 else 1

@@ -97,7 +97,9 @@ class AcquisitionTrial:
 
     def __post_init__(self):
         if self.condition not in CONDITIONS:
-            raise ValueError(f"unknown condition {self.condition!r}; valid: {', '.join(CONDITIONS)}")
+            raise ValueError(
+                f"unknown condition {self.condition!r}; valid: {', '.join(CONDITIONS)}"
+            )
 
     def suction_model(self) -> SuctionModel | None:
         """The fingertip suction law of this trial, None without suction."""

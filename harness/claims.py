@@ -1,0 +1,554 @@
+"""The paper's published claims and how one simulated number is scored against one claim.
+
+`results/published/stuart2019.yaml` lists every claim of Stuart et al. (IEEE T-RO 2019) that a
+simulation experiment can check. This module holds its schema (`Claim`, `PublishedResults`),
+its loader (`load_published`), the metric vocabulary each experiment's scorer must compute
+(`METRICS`), and the pure scoring function `evaluate_claim`.
+
+Kinds of claim, and how `evaluate_claim` decides them (``s`` is the simulated value of
+``claim.metric``, ``tol`` is ``claim.tolerance`` or 0):
+
+- ``value``: pass iff ``|s - value| <= tol``. ``error = s - value``.
+- ``threshold``: ``s op bound``. ``tol`` relaxes the bound (``<=``/``<``: ``bound + tol``;
+  ``>=``/``>``: ``bound - tol``).
+- ``trend``: ``s`` is a scalar that the scorer reduces the series to. For ``positive`` /
+  ``negative`` / ``zero`` it is the quantity itself. For monotonic directions it is the
+  worst successive step along the swept variable: the smallest step for ``increasing`` /
+  ``non_decreasing``, the largest step for ``decreasing`` / ``non_increasing``. Strict
+  directions (``increasing``, ``decreasing``, ``positive``, ``negative``) need a margin beyond
+  ``tol``, which acts as a noise floor. Non-strict ones (``non_increasing``,
+  ``non_decreasing``, ``zero``) allow a violation up to ``tol``.
+- ``ordering``: ``s op metrics[other_metric]``. ``tol`` relaxes the comparison.
+- ``range``: ``low - tol <= s <= high + tol``.
+
+For every kind except ``value``, ``Verdict.error`` is the signed margin: positive when the
+claim holds with room to spare, zero on the boundary, negative when it is violated. Strict
+operators (``<``, ``>`` and the strict trend directions) need a margin > 0; the others need a
+margin >= 0. Non-strict comparisons get a slack of ``1e-12 * max(1, |reference|)`` so that
+floating-point rounding exactly on a boundary does not flip a verdict.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections import Counter
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Annotated, Literal, get_args
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, StringConstraints, model_validator
+
+__all__ = [
+    "DEFAULT_PATH",
+    "EXPERIMENTS",
+    "METRICS",
+    "Claim",
+    "Paper",
+    "PublishedResults",
+    "Verdict",
+    "evaluate_claim",
+    "load_published",
+]
+
+DEFAULT_PATH: Path = Path(__file__).resolve().parents[1] / "results/published/stuart2019.yaml"
+
+Experiment = Literal[
+    "suction_force_curve",
+    "pvc_tube_grid",
+    "mass_sweep",
+    "pump_sweep",
+    "tilt_5deg",
+    "triangle_pinch",
+    "pinch_map",
+    "friction_table",
+    "pulloff",
+]
+Kind = Literal["value", "threshold", "trend", "ordering", "range"]
+Op = Literal["<=", ">=", "<", ">"]
+Direction = Literal[
+    "increasing",
+    "decreasing",
+    "non_increasing",
+    "non_decreasing",
+    "positive",
+    "negative",
+    "zero",
+]
+VerdictName = Literal["pass", "fail", "not_run"]
+
+EXPERIMENTS: tuple[str, ...] = get_args(Experiment)
+
+# The metric vocabulary: experiment -> metric -> meaning. A claim can only name a metric (and an
+# ordering's other_metric) of its own experiment. Keep this in sync with load_published's
+# docstring (a test checks that).
+METRICS: Mapping[str, Mapping[str, str]] = {
+    "suction_force_curve": {
+        "max_flow_lpm": "Q_max used by the suction model [L/min]",
+        "blocked_force_n": "model force at gap <= 0, i.e. F_max [N]",
+        "orifice_area_mm2": "orifice area pi d1^2 / 4 [mm^2]",
+        "orifice_diameter_mm": "orifice diameter d1 [mm]",
+        "transition_distance_m": "delta_t of eq. (6) [m]",
+        "force_at_transition_n": "eq. (5) force at delta_t [N]",
+        "tangent_slope_rel_error": "relative slope mismatch of the eq. (5) branches at delta_t [1]",
+        "engine_force_rel_error": "max |F_engine - F_model| / F_max over engines and gaps [1]",
+    },
+    "pvc_tube_grid": {
+        "area_none_m2": "region area without hydrodynamic forces [m^2]",
+        "area_drag_m2": "region area with drag only [m^2]",
+        "area_drag_suction_m2": "region area with drag and suction [m^2]",
+        "suction_gain_pct": "100 (area_drag_suction / area_drag - 1) [%]",
+        "drag_gain_pct": "100 (area_drag / area_none - 1) [%]",
+        "closing_time_s": "time for the tendons to close the empty hand [s]",
+        "max_fingertip_speed_ms": "peak fingertip speed relative to the palm [m/s]",
+        "max_object_reynolds": "peak object Reynolds number rho v D / mu [1]",
+        "ray_reach_drag_12deg_m": "farthest success along the 12 deg ray, drag only [m]",
+        "ray_reach_drag_suction_12deg_m": "same with drag and suction [m]",
+        "ray_reach_drag_30deg_m": "farthest success along the 30 deg ray, drag only [m]",
+        "ray_reach_drag_suction_30deg_m": "same with drag and suction [m]",
+    },
+    "mass_sweep": {
+        "area_no_suction_m2_vs_mass": "largest successive step of the no-suction area as mass "
+        "grows [m^2]",
+        "area_suction_m2_vs_mass": "largest successive step of the suction area as mass grows "
+        "[m^2]",
+        "suction_gain_pct_vs_mass": "largest successive step of the suction gain as mass grows [%]",
+        "suction_gain_pct_at_10kg": "suction gain at 10 kg [%]",
+        "suction_gain_pct_at_1kg": "suction gain at 1 kg [%]",
+        "max_suction_gain_pct_above_2kg": "largest suction gain over masses > 2 kg [%]",
+        "min_suction_gain_pct_below_1kg": "smallest suction gain over masses < 1 kg [%]",
+        "area_ratio_50g_to_100g": "no-suction area at 50 g / at 100 g [1]",
+        "suction_gain_pct_diff_50g_to_100g": "gain(50 g) - gain(100 g) [%]",
+        "max_drag_to_inertia_ratio_at_100g": "peak |F_drag| / peak |m a| at 100 g [1]",
+    },
+    "pump_sweep": {
+        "suction_gain_pct_vs_pump_scale": "smallest successive step of the mass-averaged gain "
+        "as the pump scale grows [%]",
+        "sensitivity_vs_mass_linear_r2": "R^2 of a line fit of d(gain)/d(scale) vs mass [1]",
+        "most_sensitive_mass_kg": "mass with the largest d(gain)/d(scale) [kg]",
+        "suction_gain_pct_at_10kg_max_scale": "gain at 10 kg with the largest pump scale [%]",
+    },
+    "tilt_5deg": {
+        "suction_gain_pct_aligned": "suction gain, cylinder axis normal to the finger plane [%]",
+        "suction_gain_pct_tilted": "suction gain, axis tilted 5 deg about +x [%]",
+        "two_finger_grasp_count_tilted": "number of two-finger-grasp cells, tilted [count]",
+        "two_finger_grasp_mean_edge_distance_cells": "mean distance of those cells to the "
+        "region edge [cells]",
+    },
+    "triangle_pinch": {
+        "limit_angle_no_suction_deg": "largest vertex angle held at full squeeze, no suction [deg]",
+        "limit_angle_suction_deg": "largest vertex angle held at full squeeze, suction [deg]",
+        "limit_angle_increase_deg": "limit_angle_suction_deg - limit_angle_no_suction_deg [deg]",
+        "squeeze_limit_rmse_dynamic_n": "RMS of squeeze-at-ejection minus eq. (7) limit, "
+        "dynamic mu [N]",
+        "squeeze_limit_rmse_static_n": "same with the static mu [N]",
+        "frac_limits_at_or_above_dynamic_prediction": "fraction of angles whose limit is >= "
+        "the dynamic-mu prediction [1]",
+        "max_pinch_force_n": "largest squeeze force the actuators reach [N]",
+    },
+    "pinch_map": {
+        "critical_angle_deg": "angle where the optimal squeeze switches from max to min, at "
+        "condition.mu [deg]",
+        "max_pullout_above_critical_no_suction_n": "max F_e over alpha > alpha_c, no suction [N]",
+        "min_pullout_with_suction_outside_slippery_corner_n": "min F_e with suction outside "
+        "the low-mu, low-alpha corner given by condition [N]",
+        "pullout_mu_spread_large_angle_n": "max over alpha > alpha_c(mu_max) of max_mu F_e - "
+        "min_mu F_e, suction [N]",
+    },
+    "friction_table": {
+        "mu_static": "measured static mu at condition (material, medium) [1]",
+        "mu_dynamic": "measured dynamic mu at condition (material, medium) [1]",
+        "suction_increase_pct": "100 (mu_suction / mu_water - 1) at condition (material, "
+        "state) [%]",
+        "water_change_pct": "100 (mu_water / mu_air - 1) at condition (material, state) [%]",
+    },
+    "pulloff": {
+        "smooth_force_n": "normal pull-off force on a smooth flat surface [N]",
+        "sponge_force_n": "normal pull-off force on sponge [N]",
+        "perforated_force_n": "normal pull-off force on the perforated panel [N]",
+    },
+}
+
+_STRICT_OPS = frozenset({"<", ">"})
+_STRICT_DIRECTIONS = frozenset({"increasing", "decreasing", "positive", "negative"})
+_KIND_FIELDS: dict[str, tuple[frozenset[str], frozenset[str]]] = {
+    # kind: (required fields, fields that must be absent)
+    "value": (
+        frozenset({"value", "tolerance"}),
+        frozenset({"op", "bound", "direction", "other_metric", "low", "high"}),
+    ),
+    "threshold": (
+        frozenset({"op", "bound"}),
+        frozenset({"value", "direction", "other_metric", "low", "high"}),
+    ),
+    "trend": (
+        frozenset({"direction"}),
+        frozenset({"value", "op", "bound", "other_metric", "low", "high"}),
+    ),
+    "ordering": (
+        frozenset({"op", "other_metric"}),
+        frozenset({"value", "bound", "direction", "low", "high"}),
+    ),
+    "range": (
+        frozenset({"low", "high"}),
+        frozenset({"value", "op", "bound", "direction", "other_metric"}),
+    ),
+}
+
+FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
+NonEmptyStr = Annotated[str, StringConstraints(min_length=1, strip_whitespace=True)]
+ClaimId = Annotated[str, StringConstraints(pattern=r"^[a-z][a-z0-9_]*(\.[a-z0-9][a-z0-9_]*)+$")]
+MetricName = Annotated[str, StringConstraints(pattern=r"^[a-z][a-z0-9_]*$")]
+Source = Annotated[str, StringConstraints(pattern=r"^(Sec\.|Table|Figs?\.|Eq\.) \S")]
+
+
+class Claim(BaseModel):
+    """One checkable claim of the paper.
+
+    Attributes:
+        id: Unique dotted snake_case id, prefixed by the experiment name.
+        experiment: The experiment whose results decide the claim.
+        metric: The metric (of that experiment, see `METRICS`) the claim is about.
+        source: Where in the paper, e.g. ``Sec. IV-A``, ``Table I``, ``Fig. 9``.
+        quote: The sentence, verbatim (`` … `` where a figure caption interrupts it).
+        kind: ``value``, ``threshold``, ``trend``, ``ordering`` or ``range``.
+        value: Published value (``value`` claims).
+        unit: Unit of the metric (and of value, bound, low, high and tolerance).
+        tolerance: Absolute tolerance, in the metric's unit. It is required for ``value``
+            claims and optional for the other kinds, where it relaxes the comparison.
+        tolerance_reason: Why that tolerance (or bound). Required whenever a tolerance is given.
+        op: Comparison operator (``threshold`` and ``ordering`` claims).
+        bound: Bound of a ``threshold`` claim.
+        direction: Direction of a ``trend`` claim.
+        other_metric: The metric on the right-hand side of an ``ordering`` claim.
+        low: Lower end of a ``range`` claim.
+        high: Upper end of a ``range`` claim.
+        condition: Which slice of the experiment's results the metric is taken on (e.g.
+            ``{material: acrylic, medium: water}``). The scorer resolves it.
+        required: Whether ``check`` must fail when this claim fails.
+        ci: Whether the coarse CI profile scores this claim.
+        calibrated: Whether the hand model's free parameters were fitted on this claim.
+        note: Free text. Required for claims that are not required or are calibrated.
+    """
+
+    model_config = ConfigDict(extra="forbid", strict=True, frozen=True)
+
+    id: ClaimId
+    experiment: Experiment
+    metric: MetricName
+    source: Source
+    quote: NonEmptyStr
+    kind: Kind
+    value: FiniteFloat | None = None
+    unit: NonEmptyStr | None = None
+    tolerance: Annotated[FiniteFloat, Field(ge=0.0)] | None = None
+    tolerance_reason: NonEmptyStr | None = None
+    op: Op | None = None
+    bound: FiniteFloat | None = None
+    direction: Direction | None = None
+    other_metric: MetricName | None = None
+    low: FiniteFloat | None = None
+    high: FiniteFloat | None = None
+    condition: dict[str, str | float] | None = None
+    required: bool
+    ci: bool
+    calibrated: bool
+    note: NonEmptyStr | None = None
+
+    @model_validator(mode="after")
+    def _check_consistency(self) -> Claim:
+        if not self.id.startswith(f"{self.experiment}."):
+            raise ValueError(f"id {self.id!r} must start with {self.experiment + '.'!r}")
+        vocabulary = METRICS[self.experiment]
+        if self.metric not in vocabulary:
+            raise ValueError(
+                f"metric {self.metric!r} is not a {self.experiment} metric; "
+                f"known: {', '.join(sorted(vocabulary))}"
+            )
+        needed, forbidden = _KIND_FIELDS[self.kind]
+        missing = sorted(f for f in needed if getattr(self, f) is None)
+        if missing:
+            raise ValueError(f"a {self.kind} claim needs {', '.join(missing)}")
+        extra = sorted(f for f in forbidden if getattr(self, f) is not None)
+        if extra:
+            raise ValueError(f"a {self.kind} claim must not set {', '.join(extra)}")
+        if self.other_metric is not None:
+            if self.other_metric not in vocabulary:
+                raise ValueError(
+                    f"other_metric {self.other_metric!r} is not a {self.experiment} metric"
+                )
+            if self.other_metric == self.metric:
+                raise ValueError("other_metric must differ from metric")
+        if self.low is not None and self.high is not None and self.low > self.high:
+            raise ValueError(f"low ({self.low}) must not exceed high ({self.high})")
+        if self.tolerance is not None and self.tolerance_reason is None:
+            raise ValueError("a tolerance needs a tolerance_reason")
+        if not self.required and self.note is None:
+            raise ValueError("a claim that is not required needs a note saying why")
+        if self.calibrated and self.note is None:
+            raise ValueError("a calibrated claim needs a note saying what was fitted on it")
+        return self
+
+
+class Paper(BaseModel):
+    """Bibliographic record of the paper the claims come from."""
+
+    model_config = ConfigDict(extra="forbid", strict=True, frozen=True)
+
+    title: NonEmptyStr
+    authors: Annotated[list[NonEmptyStr], Field(min_length=1)]
+    venue: NonEmptyStr
+    year: Annotated[int, Field(ge=1900, le=2100)]
+    doi: Annotated[str, StringConstraints(pattern=r"^10\.\d{4,9}/\S+$")]
+
+
+class PublishedResults(BaseModel):
+    """The whole published-claims file: schema version, paper and claims."""
+
+    model_config = ConfigDict(extra="forbid", strict=True, frozen=True)
+
+    schema_version: Literal[1]
+    paper: Paper
+    claims: Annotated[list[Claim], Field(min_length=1)]
+
+    @model_validator(mode="after")
+    def _unique_ids(self) -> PublishedResults:
+        duplicates = sorted(i for i, n in Counter(c.id for c in self.claims).items() if n > 1)
+        if duplicates:
+            raise ValueError(f"duplicate claim ids: {', '.join(duplicates)}")
+        return self
+
+    def for_experiment(self, name: str) -> list[Claim]:
+        """Returns the claims of one experiment, in file order.
+
+        Args:
+            name: An experiment name, one of `EXPERIMENTS`.
+
+        Returns:
+            The claims whose ``experiment`` is ``name`` (possibly none).
+
+        Raises:
+            ValueError: If ``name`` is not a known experiment.
+        """
+        if name not in EXPERIMENTS:
+            raise ValueError(f"unknown experiment {name!r}; known: {', '.join(EXPERIMENTS)}")
+        return [c for c in self.claims if c.experiment == name]
+
+    def by_id(self, claim_id: str) -> Claim:
+        """Returns the claim with the given id.
+
+        Args:
+            claim_id: The claim's id.
+
+        Returns:
+            The claim.
+
+        Raises:
+            KeyError: If no claim has that id.
+        """
+        for claim in self.claims:
+            if claim.id == claim_id:
+                return claim
+        raise KeyError(claim_id)
+
+    def required(self) -> list[Claim]:
+        """Returns the claims whose failure makes ``check`` fail."""
+        return [c for c in self.claims if c.required]
+
+    def for_ci(self) -> list[Claim]:
+        """Returns the claims that the coarse CI profile scores."""
+        return [c for c in self.claims if c.ci]
+
+    def calibrated(self) -> list[Claim]:
+        """Returns the claims that the hand model was fitted on (not validation)."""
+        return [c for c in self.claims if c.calibrated]
+
+
+def load_published(path: str | os.PathLike[str] | None = None) -> PublishedResults:
+    """Loads and validates the published-claims file.
+
+    Each claim names one metric, which the scorer of its experiment computes from that
+    experiment's results. The vocabulary (also in `METRICS`, with meanings and units):
+
+    - suction_force_curve: max_flow_lpm, blocked_force_n, orifice_area_mm2,
+      orifice_diameter_mm, transition_distance_m, force_at_transition_n,
+      tangent_slope_rel_error, engine_force_rel_error.
+    - pvc_tube_grid: area_none_m2, area_drag_m2, area_drag_suction_m2, suction_gain_pct,
+      drag_gain_pct, closing_time_s, max_fingertip_speed_ms, max_object_reynolds,
+      ray_reach_drag_12deg_m, ray_reach_drag_suction_12deg_m, ray_reach_drag_30deg_m,
+      ray_reach_drag_suction_30deg_m.
+    - mass_sweep: area_no_suction_m2_vs_mass, area_suction_m2_vs_mass,
+      suction_gain_pct_vs_mass, suction_gain_pct_at_10kg, suction_gain_pct_at_1kg,
+      max_suction_gain_pct_above_2kg, min_suction_gain_pct_below_1kg, area_ratio_50g_to_100g,
+      suction_gain_pct_diff_50g_to_100g, max_drag_to_inertia_ratio_at_100g.
+    - pump_sweep: suction_gain_pct_vs_pump_scale, sensitivity_vs_mass_linear_r2,
+      most_sensitive_mass_kg, suction_gain_pct_at_10kg_max_scale.
+    - tilt_5deg: suction_gain_pct_aligned, suction_gain_pct_tilted,
+      two_finger_grasp_count_tilted, two_finger_grasp_mean_edge_distance_cells.
+    - triangle_pinch: limit_angle_no_suction_deg, limit_angle_suction_deg,
+      limit_angle_increase_deg, squeeze_limit_rmse_dynamic_n, squeeze_limit_rmse_static_n,
+      frac_limits_at_or_above_dynamic_prediction, max_pinch_force_n.
+    - pinch_map: critical_angle_deg, max_pullout_above_critical_no_suction_n,
+      min_pullout_with_suction_outside_slippery_corner_n, pullout_mu_spread_large_angle_n.
+    - friction_table: mu_static, mu_dynamic, suction_increase_pct, water_change_pct.
+    - pulloff: smooth_force_n, sponge_force_n, perforated_force_n.
+
+    Metrics ending in ``_vs_<variable>`` are series that the scorer reduces to their worst
+    successive step (see the module docstring). Gains are percentages:
+    ``100 (A_with / A_without - 1)``.
+
+    Args:
+        path: The YAML file. Defaults to the repository's
+            ``results/published/stuart2019.yaml``.
+
+    Returns:
+        The validated claims.
+
+    Raises:
+        FileNotFoundError: If the file does not exist.
+        yaml.YAMLError: If it is not valid YAML.
+        pydantic.ValidationError: If it does not match the schema.
+    """
+    file = Path(path) if path is not None else DEFAULT_PATH
+    with file.open(encoding="utf-8") as handle:
+        data = yaml.safe_load(handle)
+    return PublishedResults.model_validate(data)
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """The outcome of scoring one claim.
+
+    Attributes:
+        claim_id: The claim's id.
+        verdict: ``pass``, ``fail`` or ``not_run`` (no simulated value, or an ordering
+            claim's other metric is missing).
+        published: The reference the simulated value is compared with. This is the value
+            (``value``), the bound (``threshold``), or the simulated other metric
+            (``ordering``). It is None for ``trend`` and ``range`` claims and for a
+            not-run ordering.
+        simulated: The simulated value of ``claim.metric``, or None.
+        error: ``simulated - published`` for ``value`` claims. For every other kind it is
+            the signed margin (> 0 holds with room, < 0 violated). None when not run.
+        tolerance: The claim's tolerance, or None.
+        calibrated: Whether the claim was a calibration target (not validation).
+        required: Whether its failure makes ``check`` fail.
+    """
+
+    claim_id: str
+    verdict: VerdictName
+    published: float | None
+    simulated: float | None
+    error: float | None
+    tolerance: float | None
+    calibrated: bool
+    required: bool
+
+
+def _slack(*references: float) -> float:
+    return 1e-12 * max([1.0, *(abs(r) for r in references if math.isfinite(r))])
+
+
+def _as_float(x: object, what: str) -> float:
+    """Converts a real number (int, float, numpy scalar) to float; rejects bools and strings."""
+    if isinstance(x, bool | str | bytes) or not hasattr(x, "__float__"):
+        raise TypeError(f"{what} must be a number, got {type(x).__name__}")
+    return float(x)  # type: ignore[arg-type]
+
+
+def _margin(claim: Claim, s: float, other: float | None) -> tuple[float, bool, float | None]:
+    """Returns (signed margin, strict, published reference) for a non-value claim."""
+    tol = claim.tolerance or 0.0
+    if claim.kind == "threshold":
+        assert claim.op is not None and claim.bound is not None
+        if claim.op in ("<=", "<"):
+            margin = claim.bound + tol - s
+        else:
+            margin = s - (claim.bound - tol)
+        return margin, claim.op in _STRICT_OPS, claim.bound
+    if claim.kind == "ordering":
+        assert claim.op is not None and other is not None
+        diff = s - other if claim.op in (">=", ">") else other - s
+        return diff + tol, claim.op in _STRICT_OPS, other
+    if claim.kind == "range":
+        assert claim.low is not None and claim.high is not None
+        return min(s - (claim.low - tol), claim.high + tol - s), False, None
+    direction = claim.direction
+    if direction in ("positive", "increasing"):
+        margin = s - tol
+    elif direction in ("negative", "decreasing"):
+        margin = -s - tol
+    elif direction == "non_increasing":
+        margin = tol - s
+    elif direction == "non_decreasing":
+        margin = s + tol
+    else:  # zero
+        margin = tol - abs(s)
+    return margin, direction in _STRICT_DIRECTIONS, None
+
+
+def evaluate_claim(
+    claim: Claim,
+    simulated: float | None,
+    metrics: Mapping[str, float | None] | None = None,
+) -> Verdict:
+    """Scores one simulated number against one claim. This function is pure.
+
+    Args:
+        claim: The claim.
+        simulated: The simulated value of ``claim.metric`` (for a ``trend`` claim, the series
+            reduced as the module docstring says), or None if it was not computed.
+        metrics: Metric name -> simulated value, used to look up an ``ordering`` claim's
+            ``other_metric``. Other kinds ignore it.
+
+    Returns:
+        The verdict. A missing value (``simulated`` is None, or an ordering claim's other
+        metric is missing or None) gives ``not_run``. A non-finite simulated or other value
+        (NaN, ±inf) gives ``fail``.
+
+    Raises:
+        TypeError: If ``simulated`` or the other metric is not a number (e.g. a bool or str).
+    """
+
+    def verdict(
+        name: VerdictName, published: float | None, s: float | None, error: float | None
+    ) -> Verdict:
+        return Verdict(
+            claim_id=claim.id,
+            verdict=name,
+            published=published,
+            simulated=s,
+            error=error,
+            tolerance=claim.tolerance,
+            calibrated=claim.calibrated,
+            required=claim.required,
+        )
+
+    reference: float | None = claim.value if claim.kind == "value" else claim.bound
+    if simulated is None:
+        return verdict("not_run", reference, None, None)
+    s = _as_float(simulated, f"simulated value of {claim.metric}")
+
+    other: float | None = None
+    if claim.kind == "ordering":
+        assert claim.other_metric is not None
+        raw = (metrics or {}).get(claim.other_metric)
+        if raw is None:
+            return verdict("not_run", None, s, None)
+        other = _as_float(raw, f"simulated value of {claim.other_metric}")
+
+    if claim.kind == "value":
+        assert claim.value is not None and claim.tolerance is not None
+        error = s - claim.value
+        ok = math.isfinite(s) and abs(error) <= claim.tolerance + _slack(claim.value, s)
+        return verdict("pass" if ok else "fail", claim.value, s, error)
+
+    margin, strict, published = _margin(claim, s, other)
+    finite = math.isfinite(s) and (other is None or math.isfinite(other))
+    if not finite or math.isnan(margin):
+        return verdict("fail", published, s, margin)
+    refs = [s, *(x for x in (other, claim.bound, claim.low, claim.high) if x is not None)]
+    ok = margin > 0.0 if strict else margin >= -_slack(*refs)
+    return verdict("pass" if ok else "fail", published, s, margin)
