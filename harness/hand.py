@@ -5,11 +5,12 @@ Fig. 3). The tendon is driven at a controlled speed so that the hand shuts in ab
 (Sec. IV-A); its tension T is that of a stiff excursion servo, clipped to [0, T_max] where
 T_max gives the 5.5 N maximum pinch with straight fingers (Sec. II-A). Joint torque:
 
-    tau_j = r_j T - (P_j + k_j (u_j - beta u_j^2 / (2 u_max))) - c_j qd_j,  u_j = q_j - q_open_j
+    tau_j = r_j T - (P_j + k_j (u_j - beta u_j^2 / (2 u_max))) - c_j qd_j
+    u_j = q_j - q_open_j
 
 i.e. a preloaded spring P_j holding the finger open against its lower stop q_open_j, whose
-stiffness k_j (1 - beta u/u_max) falls as the joint curls (Sec. II-A), and a viscous damping c_j kept here rather than in the
-engines (PyBullet's URDF damping is explicit and unstable). The same torques go to every engine.
+stiffness k_j (1 - beta u/u_max) falls as the joint curls (Sec. II-A), and a viscous damping
+c_j kept here rather than in the engines (PyBullet's URDF damping is explicit and unstable). The same torques go to every engine.
 """
 
 from __future__ import annotations

@@ -18,7 +18,8 @@ def reproduce(profile: str = "quick", engines=("mujoco", "pybullet", "dart"), ou
 
     model = SuctionModel()
     print(
-        f"profile {profile}: suction law eq. (5): delta_t = {model.transition_distance_m * 1e3:.3f} mm, "
+        f"profile {profile}: suction law eq. (5): "
+        f"delta_t = {model.transition_distance_m * 1e3:.3f} mm, "
         f"F(0) = {float(model.force(0.0)):.2f} N"
     )
     failures = 0
