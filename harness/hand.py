@@ -10,7 +10,8 @@ T_max gives the 5.5 N maximum pinch with straight fingers (Sec. II-A). Joint tor
 
 i.e. a preloaded spring P_j holding the finger open against its lower stop q_open_j, whose
 stiffness k_j (1 - beta u/u_max) falls as the joint curls (Sec. II-A), and a viscous damping
-c_j kept here rather than in the engines (PyBullet's URDF damping is explicit and unstable). The same torques go to every engine.
+c_j kept here rather than in the engines (PyBullet's URDF damping is explicit and unstable).
+The same torques go to every engine.
 """
 
 from __future__ import annotations
