@@ -222,7 +222,7 @@ def run_acquisition(trial: AcquisitionTrial, recorder=None) -> TrialResult:
     ever_touched = False
     touching: dict[str, set[str]] = {}
     palm = False
-    closed_at = math.nan
+    excursions: list[tuple[float, np.ndarray]] = []
     diverged = False
     message = ""
     step = 0
@@ -252,6 +252,7 @@ def run_acquisition(trial: AcquisitionTrial, recorder=None) -> TrialResult:
                     diverged = True
                     message = f"diverged at t = {t:.3f} s"
                     break
+                excursions.append((t, tendon.routing @ (q - q_open)))
                 contacts = _object_contacts(adapter.contacts())
                 if contacts:
                     ever_touched = ever_touched or any(_finger_of(c) for c in contacts)
@@ -262,13 +263,6 @@ def run_acquisition(trial: AcquisitionTrial, recorder=None) -> TrialResult:
                             touching.setdefault(finger, set()).add(link)
                         elif link == "palm":
                             palm = True
-            if math.isnan(closed_at):
-                excursion = tendon.routing @ (q - q_open)
-                shut = (excursion >= 0.95 * tendon.full_excursion_m) | (
-                    tendon.tension_n >= tendon.max_tension_n
-                )
-                if np.all(shut):
-                    closed_at = t
     except (FloatingPointError, ValueError, RuntimeError) as exc:
         diverged = True
         message = f"engine failure at step {step}: {exc}"
@@ -291,10 +285,24 @@ def run_acquisition(trial: AcquisitionTrial, recorder=None) -> TrialResult:
         peak_drag_n=peak_drag,
         engine_version=adapter.engine_version(),
         solver_settings=adapter.solver_settings(),
-        closing_time_s=closed_at,
+        closing_time_s=_closing_time(excursions),
         max_tension_n=tendon.max_tension_n,
         message=message,
     )
+
+
+def _closing_time(excursions: list[tuple[float, np.ndarray]]) -> float:
+    """Time (s) at which every tendon first reaches 95 % of its final excursion."""
+    if len(excursions) < 2:
+        return math.nan
+    times = np.array([t for t, _ in excursions])
+    s = np.array([e for _, e in excursions])
+    final = s[-1]
+    if np.any(final <= 0.0):
+        return math.nan
+    reached = s >= 0.95 * final
+    first = [times[np.argmax(reached[:, f])] for f in range(s.shape[1])]
+    return float(max(first))
 
 
 def _runaway(state, start: np.ndarray) -> bool:

@@ -1,0 +1,38 @@
+schema_version: 1
+name: mass_sweep
+description: >
+  Grasp region of a neutrally buoyant 6 cm cylinder from 50 g to 10 kg on a 1 cm grid, with and
+  without fingertip suction (drag on in both).
+paper: "Sec. IV-B, Figs. 8-9"
+kind: acquisition
+engines: [mujoco, pybullet, dart]
+object: {shape: cylinder, diameter_m: 0.06, length_m: 0.1, mass_kg: 0.1, buoyancy: neutral, material: acrylic}
+conditions: [drag, drag_suction]
+timing: {timestep_s: 0.001, close_time_s: 1.0, hold_time_s: 0.5}
+sweep:
+  grid:
+    x_m: {start: 0.0, stop: 0.14, step: 0.01}
+    y_m: {start: 0.0, stop: 0.12, step: 0.01}
+    mirror_x: true
+  mass_kg: [0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0]
+claims:
+  - mass_sweep.area_no_suction_vs_mass
+  - mass_sweep.area_suction_vs_mass
+  - mass_sweep.suction_gain_vs_mass
+  - mass_sweep.suction_gain_pct_at_10kg
+  - mass_sweep.max_suction_gain_pct_above_2kg
+  - mass_sweep.suction_gain_pct_at_1kg
+  - mass_sweep.min_suction_gain_pct_below_1kg
+  - mass_sweep.area_ratio_50g_to_100g
+  - mass_sweep.suction_gain_plateau_50g_to_100g
+  - mass_sweep.drag_to_inertia_ratio_at_100g
+tags: [paper, acquisition]
+profiles:
+  quick:
+    sweep:
+      grid: {x_m: {start: 0.0, stop: 0.14, step: 0.035}, y_m: {start: 0.0, stop: 0.105, step: 0.035}}
+      mass_kg: [0.1, 1.0, 10.0]
+  ci:
+    sweep:
+      grid: {x_m: {start: 0.0, stop: 0.12, step: 0.04}, y_m: {start: 0.0, stop: 0.08, step: 0.04}}
+      mass_kg: [0.1, 10.0]

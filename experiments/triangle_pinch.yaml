@@ -1,0 +1,32 @@
+schema_version: 1
+name: triangle_pinch
+description: >
+  Two opposing flat pads pinch a neutrally buoyant triangular prism of vertex angle alpha at
+  about 1 N, then the squeeze rises until the prism is ejected or the 5.5 N actuator limit is
+  reached, with and without suction, with Table I's static or dynamic mu (acrylic, water).
+paper: "Sec. V-B, Figs. 13-15"
+kind: pinch
+engines: [mujoco, pybullet, dart]
+object: {shape: prism, side_length_m: 0.06, length_m: 0.03, mass_kg: 0.03, buoyancy: neutral, material: acrylic}
+conditions: [no_suction, suction]
+timing: {timestep_s: 0.001, normal_force_n: 1.0, ramp_rate_ns: 2.0, max_squeeze_n: 5.5}
+sweep:
+  vertex_angle_deg: [4, 8, 10, 12, 14, 16, 18, 20, 25, 30, 40, 50, 60, 70, 80]
+  friction_states: [static, dynamic]
+claims:
+  - triangle_pinch.limit_angle_no_suction_deg
+  - triangle_pinch.limit_angle_higher_with_suction
+  - triangle_pinch.limit_angle_increase_deg
+  - triangle_pinch.squeeze_limit_rmse_dynamic_n
+  - triangle_pinch.dynamic_mu_fits_better
+  - triangle_pinch.dynamic_prediction_conservative
+  - triangle_pinch.max_pinch_force_n
+tags: [paper, pinch]
+profiles:
+  quick:
+    sweep:
+      vertex_angle_deg: [8, 12, 16, 20, 30, 50, 70]
+  ci:
+    sweep:
+      vertex_angle_deg: [8, 25, 60]
+      friction_states: [dynamic]

@@ -1,0 +1,197 @@
+"""Run trial records on a local process pool or a Dask cluster, with identical results.
+
+`run_records(records, run_fn, ...)` calls the module-level `run_fn(record)` once per record and
+returns the rows in record order, whatever the executor, the number of workers or the order in
+which trials finish (`on_result` sees them in completion order, in the main process).
+
+* `local` (default): `concurrent.futures.ProcessPoolExecutor` with the `spawn` context (engines
+  are not fork-safe once imported), `workers` processes (default `os.cpu_count()`); one worker
+  runs the trials in this process.
+* `dask`: `distributed.Client(scheduler)`, or a `LocalCluster` of `workers` single-threaded
+  worker processes when no scheduler address is given.
+
+A trial whose `run_fn` raises does not stop the run: its row is `error_row(exc)`. A worker
+process that dies (a segfault in an engine, the OOM killer) breaks a local pool; the unfinished
+trials are then retried in a fresh pool, and after a second break each remaining trial runs in
+a process of its own, so that only the trial that kills its process gets an error row.
+"""
+
+from __future__ import annotations
+
+import concurrent.futures as cf
+import functools
+import multiprocessing
+import os
+from collections.abc import Callable, Iterable, Sequence
+from concurrent.futures.process import BrokenProcessPool
+from typing import Any
+
+EXECUTORS = ("local", "dask")
+
+OnResult = Callable[[Any, Any], None]
+
+
+def error_row(exc: BaseException) -> dict[str, Any]:
+    """The row of a trial whose run function raised."""
+    return {"outcome": "error", "success": False, "message": f"{type(exc).__name__}: {exc}"}
+
+
+def default_workers() -> int:
+    """The default number of workers: every core."""
+    return os.cpu_count() or 1
+
+
+def run_records(
+    records: Iterable[Any],
+    run_fn: Callable[[Any], Any],
+    executor: str = "local",
+    workers: int | None = None,
+    scheduler: str | None = None,
+    on_result: OnResult | None = None,
+) -> list[Any]:
+    """Run `run_fn(record)` for every record; the results in record order.
+
+    Args:
+        records: picklable trial records (or argument tuples), run in any order.
+        run_fn: a module-level function, importable by the workers.
+        executor: `"local"` (process pool) or `"dask"`.
+        workers: number of worker processes (local, or the `LocalCluster`); default all cores.
+        scheduler: Dask scheduler address (`tcp://host:port`); None starts a `LocalCluster`.
+        on_result: called as `on_result(record, result)` in this process as each trial ends.
+
+    Returns:
+        One result per record, in record order; `error_row(exc)` for a trial that raised.
+    """
+    records = list(records)
+    if executor not in EXECUTORS:
+        raise ValueError(f"unknown executor {executor!r}; valid: {', '.join(EXECUTORS)}")
+    if workers is not None and workers < 1:
+        raise ValueError(f"workers must be at least 1, got {workers}")
+    if scheduler is not None and executor != "dask":
+        raise ValueError("a scheduler address needs executor='dask'")
+    results: list[Any] = [None] * len(records)
+    if not records:
+        return results
+
+    def deliver(index: int, result: Any) -> None:
+        results[index] = result
+        if on_result is not None:
+            on_result(records[index], result)
+
+    n_workers = workers or default_workers()
+    if executor == "dask":
+        _run_dask(records, run_fn, n_workers, scheduler, deliver)
+    elif min(n_workers, len(records)) == 1:
+        _run_inline(records, run_fn, deliver)
+    else:
+        _run_pool(records, run_fn, min(n_workers, len(records)), deliver)
+    return results
+
+
+def _call(run_fn: Callable[[Any], Any], record: Any) -> Any:
+    try:
+        return run_fn(record)
+    except Exception as exc:  # a failing trial is a row, not the end of the run
+        return error_row(exc)
+
+
+def _run_inline(records: Sequence[Any], run_fn, deliver) -> None:
+    for index, record in enumerate(records):
+        deliver(index, _call(run_fn, record))
+
+
+def _spawn_pool(workers: int) -> cf.ProcessPoolExecutor:
+    return cf.ProcessPoolExecutor(
+        max_workers=workers, mp_context=multiprocessing.get_context("spawn")
+    )
+
+
+def _run_pool(records: Sequence[Any], run_fn, workers: int, deliver) -> None:
+    pending = list(range(len(records)))
+    for _attempt in range(2):
+        pending = _pool_pass(records, pending, run_fn, workers, deliver)
+        if not pending:
+            return
+    _run_isolated(records, pending, run_fn, workers, deliver)
+
+
+def _pool_pass(records, indices: list[int], run_fn, workers: int, deliver) -> list[int]:
+    """Run `indices` on one pool; the indices left unfinished when the pool broke."""
+    pool = _spawn_pool(min(workers, len(indices)))
+    broken: list[int] = []
+    try:
+        futures = {pool.submit(_call, run_fn, records[i]): i for i in indices}
+        for future in cf.as_completed(futures):
+            index = futures[future]
+            try:
+                result = future.result()
+            except BrokenProcessPool:
+                broken.append(index)
+                continue
+            except Exception as exc:  # e.g. the record or result did not pickle
+                result = error_row(exc)
+            deliver(index, result)
+    except BaseException:  # Ctrl-C or a failing callback: do not wait for running trials
+        pool.shutdown(wait=False, cancel_futures=True)
+        raise
+    pool.shutdown(wait=True)
+    return sorted(broken)
+
+
+def _run_isolated(records, indices: list[int], run_fn, workers: int, deliver) -> None:
+    """Each trial in a process of its own, `workers` at a time."""
+    queue = list(indices)
+    running: dict[cf.Future, tuple[int, cf.ProcessPoolExecutor]] = {}
+    try:
+        while queue or running:
+            while queue and len(running) < workers:
+                index = queue.pop(0)
+                pool = _spawn_pool(1)
+                running[pool.submit(_call, run_fn, records[index])] = (index, pool)
+            done, _ = cf.wait(running, return_when=cf.FIRST_COMPLETED)
+            for future in done:
+                index, pool = running.pop(future)
+                try:
+                    result = future.result()
+                except BrokenProcessPool as exc:
+                    result = error_row(
+                        BrokenProcessPool(f"the worker process running this trial died ({exc})")
+                    )
+                except Exception as exc:
+                    result = error_row(exc)
+                pool.shutdown(wait=True)
+                deliver(index, result)
+    finally:
+        for _index, pool in running.values():
+            pool.shutdown(wait=False, cancel_futures=True)
+
+
+def _run_dask(records: Sequence[Any], run_fn, workers: int, scheduler, deliver) -> None:
+    from distributed import Client, LocalCluster, as_completed
+
+    cluster = None
+    if scheduler is None:
+        cluster = LocalCluster(
+            n_workers=workers,
+            threads_per_worker=1,
+            processes=True,
+            dashboard_address=None,
+        )
+        client = Client(cluster)
+    else:
+        client = Client(scheduler)
+    try:
+        futures = client.map(functools.partial(_call, run_fn), records, pure=False)
+        index_of = {future.key: i for i, future in enumerate(futures)}
+        for future in as_completed(futures):
+            index = index_of[future.key]
+            try:
+                result = future.result()
+            except Exception as exc:  # KilledWorker, a result that did not unpickle, ...
+                result = error_row(exc)
+            deliver(index, result)
+            future.release()
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()

@@ -1,0 +1,298 @@
+"""From a validated experiment to pure, hashable trial records, and back to one runner.
+
+`expand(experiment)` gives the records in a fixed order: engine × condition × sweep point ×
+seed (the product of every sweep axis the experiment gives). `run_record(record, want_frames)`
+runs any record in a worker and returns its row (and recorded frames for the MCAP log).
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from harness.schema import Experiment
+
+REPO_ROOT = Path(__file__).resolve().parents[1]
+EXPERIMENTS_DIR = REPO_ROOT / "experiments"
+PAPER_EXPERIMENTS = (
+    "suction_force_curve",
+    "pvc_tube_grid",
+    "mass_sweep",
+    "pump_sweep",
+    "tilt_5deg",
+    "triangle_pinch",
+    "pinch_map",
+    "friction_table",
+)
+
+
+@dataclass(frozen=True)
+class PinchMapPoint:
+    """One (alpha, mu) point of Fig. 14, computed from eqs. (7)-(8) (no engine)."""
+
+    vertex_angle_deg: float
+    mu: float
+    suction_force_n: float
+    max_squeeze_n: float
+    engine: str = "analytic"
+    seed: int = 0
+
+
+def run_pinch_map_point(point: PinchMapPoint) -> dict[str, Any]:
+    """Max pull-out with and without suction at one point of the map (Fig. 14)."""
+    from harness.physics import critical_angle, pinch_max_pullout
+
+    alpha = math.radians(point.vertex_angle_deg)
+    return {
+        "outcome": "analytic",
+        "success": True,
+        "pullout_no_suction_n": float(pinch_max_pullout(alpha, point.mu, 0.0, point.max_squeeze_n)),
+        "pullout_suction_n": float(
+            pinch_max_pullout(alpha, point.mu, point.suction_force_n, point.max_squeeze_n)
+        ),
+        "critical_angle_deg": math.degrees(float(critical_angle(point.mu))),
+        "engine_version": "eqs. 7-8",
+        "solver_settings": {},
+    }
+
+
+def _solver(exp: Experiment, engine: str) -> tuple[tuple[str, Any], ...]:
+    settings = exp.solver.get(engine, {})
+    return tuple(sorted((k, tuple(v) if isinstance(v, list) else v) for k, v in settings.items()))
+
+
+def _object_params(exp: Experiment):
+    from harness.trial import ObjectParams
+
+    o = exp.object
+    if o.shape == "cylinder":
+        dims = (("radius_m", 0.5 * o.diameter_m), ("length_m", o.length_m))
+    elif o.shape == "sphere":
+        dims = (("radius_m", 0.5 * o.diameter_m),)
+    elif o.shape == "box":
+        dims = (("half_extents_m", tuple(0.5 * s for s in o.size_m)),)
+    else:
+        raise ValueError(f"an acquisition object must be a cylinder, sphere or box, not {o.shape}")
+    return ObjectParams(
+        shape=o.shape,
+        dims=dims,
+        mass_kg=o.mass_kg,
+        neutrally_buoyant=o.buoyancy == "neutral",
+        material=o.material,
+    )
+
+
+def _axis(values, default):
+    return list(values) if values else [default]
+
+
+def _acquisition(exp: Experiment, engines: list[str]) -> list:
+    from dataclasses import replace
+
+    from harness.physics import Orifice
+    from harness.trial import AcquisitionTrial
+
+    obj = _object_params(exp)
+    grid = exp.sweep.grid
+    xs = [x for x in grid.x_m.values() if not (grid.mirror_x and x < 0.0)]
+    ys = grid.y_m.values()
+    masses = _axis(exp.sweep.mass_kg, obj.mass_kg)
+    scales = _axis(exp.sweep.pump_scale, 1.0)
+    tilts = _axis(exp.sweep.tilt_deg, 0.0)
+    orifice = Orifice.from_area(exp.orifice.area_mm2 * 1e-6, exp.orifice.pad_width_m)
+    hand_args = dict(exp.hand.args)
+    hand_args.setdefault("pad_width_m", exp.orifice.pad_width_m)
+    hand_args.setdefault("orifice_diameter_m", round(orifice.diameter_m, 9))
+    records = []
+    for engine, condition in itertools.product(engines, exp.conditions):
+        # Without suction the pump is irrelevant: one pump scale only (the baseline of all).
+        cond_scales = scales if condition == "drag_suction" else [1.0]
+        for mass, scale, tilt, x, y, seed in itertools.product(
+            masses, cond_scales, tilts, xs, ys, exp.sweep.seeds
+        ):
+            records.append(
+                AcquisitionTrial(
+                    engine=engine,
+                    condition=condition,
+                    object=replace(obj, mass_kg=mass),
+                    x_m=x,
+                    y_m=y,
+                    tilt_deg=tilt,
+                    max_flow_m3s=exp.pump.max_flow_lpm * 1e-3 / 60.0,
+                    max_force_n=exp.pump.max_force_n,
+                    pump_scale=scale,
+                    orifice_diameter_m=orifice.diameter_m,
+                    pad_width_m=orifice.pad_width_m,
+                    medium=exp.medium.name,
+                    friction_state=exp.friction_state,
+                    friction_under_suction=exp.friction_under_suction,
+                    timestep_s=exp.timing.timestep_s,
+                    close_time_s=exp.timing.close_time_s,
+                    hold_time_s=exp.timing.hold_time_s,
+                    hand_args=tuple(sorted((k, str(v)) for k, v in hand_args.items())),
+                    mechanics=tuple(
+                        sorted(
+                            (k, tuple(v) if isinstance(v, list) else v)
+                            for k, v in exp.hand.mechanics.items()
+                        )
+                    ),
+                    solver=_solver(exp, engine),
+                    seed=seed,
+                )
+            )
+    return records
+
+
+def _suction_curve(exp: Experiment, engines: list[str]) -> list:
+    from harness.physics import Orifice
+    from harness.suction_curve import SuctionCurveTrial
+
+    orifice = Orifice.from_area(exp.orifice.area_mm2 * 1e-6, exp.orifice.pad_width_m)
+    return [
+        SuctionCurveTrial(
+            engine=engine,
+            gap_m=gap,
+            max_flow_m3s=exp.pump.max_flow_lpm * 1e-3 / 60.0,
+            max_force_n=exp.pump.max_force_n,
+            orifice_diameter_m=orifice.diameter_m,
+            pad_width_m=orifice.pad_width_m,
+            timestep_s=exp.timing.timestep_s,
+            seed=seed,
+        )
+        for engine, gap, seed in itertools.product(
+            engines, exp.sweep.gap_m.values(), exp.sweep.seeds
+        )
+    ]
+
+
+def _friction(exp: Experiment, engines: list[str]) -> list:
+    from harness.friction_trial import FrictionTrial
+
+    return [
+        FrictionTrial(
+            engine=engine,
+            material=material,
+            medium=medium,
+            normal_force_n=exp.timing.normal_force_n,
+            ramp_rate_ns=exp.timing.ramp_rate_ns,
+            timestep_s=exp.timing.timestep_s,
+            seed=seed,
+            solver=_solver(exp, engine),
+        )
+        for engine, material, medium, seed in itertools.product(
+            engines,
+            _axis(exp.sweep.materials, "acrylic"),
+            _axis(exp.sweep.media, "water"),
+            exp.sweep.seeds,
+        )
+    ]
+
+
+def _pinch(exp: Experiment, engines: list[str]) -> list:
+    from harness.physics import Orifice
+    from harness.pinch_trial import PinchTrial
+
+    o = exp.object
+    orifice = Orifice.from_area(exp.orifice.area_mm2 * 1e-6, exp.orifice.pad_width_m)
+    states = _axis(exp.sweep.friction_states, exp.friction_state)
+    return [
+        PinchTrial(
+            engine=engine,
+            vertex_angle_deg=float(alpha),
+            condition=condition,
+            friction_state=state,
+            material=o.material,
+            medium=exp.medium.name,
+            initial_squeeze_n=exp.timing.normal_force_n,
+            max_squeeze_n=exp.timing.max_squeeze_n,
+            ramp_rate_ns=exp.timing.ramp_rate_ns,
+            side_length_m=o.side_length_m,
+            length_m=o.length_m,
+            mass_kg=o.mass_kg,
+            max_flow_m3s=exp.pump.max_flow_lpm * 1e-3 / 60.0,
+            max_force_n=exp.pump.max_force_n,
+            orifice_diameter_m=orifice.diameter_m,
+            pad_width_m=orifice.pad_width_m,
+            timestep_s=exp.timing.timestep_s,
+            seed=seed,
+            solver=_solver(exp, engine),
+        )
+        for engine, condition, state, alpha, seed in itertools.product(
+            engines, exp.conditions, states, exp.sweep.vertex_angle_deg, exp.sweep.seeds
+        )
+    ]
+
+
+def _pinch_map(exp: Experiment, engines: list[str]) -> list:
+    return [
+        PinchMapPoint(
+            vertex_angle_deg=float(alpha),
+            mu=mu,
+            suction_force_n=exp.pump.max_force_n,
+            max_squeeze_n=exp.timing.max_squeeze_n,
+            seed=seed,
+        )
+        for alpha, mu, seed in itertools.product(
+            exp.sweep.vertex_angle_deg, exp.sweep.mu, exp.sweep.seeds
+        )
+    ]
+
+
+_EXPANDERS = {
+    "acquisition": _acquisition,
+    "suction_curve": _suction_curve,
+    "friction": _friction,
+    "pinch": _pinch,
+    "pinch_map": _pinch_map,
+}
+
+
+def expand(exp: Experiment, engines: list[str] | None = None) -> list:
+    """The experiment's trial records, in a fixed order; `engines` narrows the experiment's."""
+    chosen = [e for e in exp.engines if engines is None or e in engines or e == "analytic"]
+    return _EXPANDERS[exp.kind](exp, chosen)
+
+
+def run_record(record, want_frames: bool = False) -> tuple[dict[str, Any], Any]:
+    """Run one record of any kind; returns (row, recorded frames or None)."""
+    from harness.trial import AcquisitionTrial, run_acquisition
+
+    if isinstance(record, AcquisitionTrial):
+        buffer = None
+        if want_frames:
+            from harness.mcap_log import FrameBuffer
+
+            buffer = FrameBuffer()
+        result = run_acquisition(record, recorder=buffer)
+        return result.to_dict(), (buffer.to_payload() if buffer is not None else None)
+    if isinstance(record, PinchMapPoint):
+        return run_pinch_map_point(record), None
+    kind = type(record).__name__
+    if kind == "SuctionCurveTrial":
+        from harness.suction_curve import run_suction_curve
+
+        return run_suction_curve(record).to_dict(), None
+    if kind == "FrictionTrial":
+        from harness.friction_trial import run_friction
+
+        return run_friction(record).to_dict(), None
+    if kind == "PinchTrial":
+        from harness.pinch_trial import run_pinch
+
+        return run_pinch(record).to_dict(), None
+    raise TypeError(f"no runner for {kind}")
+
+
+def experiment_params(exp: Experiment) -> dict[str, Any]:
+    """What the metrics need to know of an experiment beyond its table."""
+    params: dict[str, Any] = {"kind": exp.kind, "conditions": list(exp.conditions)}
+    if exp.sweep.grid is not None:
+        params["grid_step_m"] = exp.sweep.grid.x_m.step
+        params["grid_step_y_m"] = exp.sweep.grid.y_m.step
+        params["mirror_x"] = exp.sweep.grid.mirror_x
+    params["max_force_n"] = exp.pump.max_force_n
+    params["max_squeeze_n"] = exp.timing.max_squeeze_n
+    return params

@@ -1,0 +1,385 @@
+"""The experiment schema: one typed, strict model of an experiment YAML (pydantic v2).
+
+Units are in key names (`mass_kg`, `diameter_m`, `timestep_s`); unknown keys are errors.
+`load_experiment(path, profile)` reads YAML safely (no tags that run code), applies the named
+profile (a partial experiment deep-merged over the base) and validates; every problem is an
+`ExperimentError` carrying `file:line: field: what is wrong`.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import math
+from pathlib import Path
+from typing import Annotated, Any, Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+
+from adapters import ENGINES
+
+SCHEMA_VERSION = 1
+PROFILES = ("quick", "paper", "ci")
+TRIAL_KINDS = ("acquisition", "friction", "pinch", "suction_curve", "pinch_map")
+ACQUISITION_CONDITIONS = ("no_hydro", "drag", "drag_suction")
+PINCH_CONDITIONS = ("no_suction", "suction")
+
+PositiveFloat = Annotated[float, Field(gt=0.0, allow_inf_nan=False)]
+NonNegativeFloat = Annotated[float, Field(ge=0.0, allow_inf_nan=False)]
+FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
+
+
+class ExperimentError(Exception):
+    """Bad experiment input; `str()` is `file:line: field: what is wrong`, one per line."""
+
+    def __init__(self, problems: list[tuple[str, int | None, str, str]]):
+        self.problems = problems
+        super().__init__("\n".join(_format(*p) for p in problems))
+
+
+def _format(file: str, line: int | None, field: str, message: str) -> str:
+    return f"{file}:{line if line is not None else 1}: {field}: {message}"
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", strict=True, frozen=True)
+
+
+class Range(_Strict):
+    """Inclusive range `start, start + step, ..., <= stop` (metres or degrees)."""
+
+    start: FiniteFloat
+    stop: FiniteFloat
+    step: PositiveFloat
+
+    @model_validator(mode="after")
+    def _ordered(self):
+        if self.stop < self.start:
+            raise ValueError("stop must be >= start")
+        return self
+
+    def values(self) -> list[float]:
+        """The points, rounded to 1e-9 so that grids are exact and hashable."""
+        n = int(math.floor((self.stop - self.start) / self.step + 1e-9))
+        return [round(self.start + i * self.step, 9) for i in range(n + 1)]
+
+
+class Grid(_Strict):
+    """Object placements in the grasping plane (Sec. IV: origin at the palm centre)."""
+
+    x_m: Range
+    y_m: Range
+    mirror_x: bool = Field(
+        default=False,
+        description="Simulate x >= 0 only and mirror the region (the hand is symmetric; Fig. 7).",
+    )
+
+
+class Sweep(_Strict):
+    """The axes of the sweep; the trials are the product of every axis given."""
+
+    grid: Grid | None = None
+    mass_kg: list[PositiveFloat] | None = None
+    pump_scale: list[NonNegativeFloat] | None = None
+    tilt_deg: list[FiniteFloat] | None = None
+    vertex_angle_deg: list[Annotated[float, Field(gt=0.0, lt=90.0)]] | None = None
+    materials: list[Literal["acrylic", "sandpaper"]] | None = None
+    media: list[Literal["air", "water", "suction"]] | None = None
+    friction_states: list[Literal["static", "dynamic"]] | None = None
+    gap_m: Range | None = None
+    mu: list[PositiveFloat] | None = None
+    seeds: list[Annotated[int, Field(ge=0)]] = [0]
+
+
+class ObjectSpec(_Strict):
+    """The object: shape and size, mass, buoyancy, material (for Table I's μ)."""
+
+    shape: Literal["cylinder", "sphere", "box", "prism", "plate"]
+    diameter_m: PositiveFloat | None = None
+    length_m: PositiveFloat | None = None
+    size_m: list[PositiveFloat] | None = Field(default=None, description="box edge lengths x y z")
+    side_length_m: PositiveFloat | None = Field(default=None, description="prism side face")
+    mass_kg: PositiveFloat
+    buoyancy: Literal["neutral", "none"] = "neutral"
+    material: Literal["acrylic", "sandpaper"] = "acrylic"
+
+    @model_validator(mode="after")
+    def _dimensions(self):
+        need = {
+            "cylinder": ("diameter_m", "length_m"),
+            "sphere": ("diameter_m",),
+            "box": ("size_m",),
+            "plate": ("size_m",),
+            "prism": ("side_length_m", "length_m"),
+        }[self.shape]
+        missing = [k for k in need if getattr(self, k) is None]
+        if missing:
+            raise ValueError(f"a {self.shape} needs {', '.join(missing)}")
+        if self.size_m is not None and len(self.size_m) != 3:
+            raise ValueError("size_m needs three edge lengths")
+        return self
+
+
+class Medium(_Strict):
+    """The fluid (Sec. III: water, rho = 1000 kg/m^3)."""
+
+    name: Literal["water", "air"] = "water"
+    density_kgm3: PositiveFloat = 1000.0
+    drag_coefficient: PositiveFloat = 1.17
+
+
+class PumpSpec(_Strict):
+    """The pump of eq. (5): free flow and blocked pull-off (Sec. II-B: 2.6 L/min, 1.2 N)."""
+
+    max_flow_lpm: NonNegativeFloat = 2.6
+    max_force_n: NonNegativeFloat = 1.2
+
+
+class OrificeSpec(_Strict):
+    """The orifice (Sec. II-B: 21 mm^2) and the pad width d2 (this project: 16 mm)."""
+
+    area_mm2: PositiveFloat = 21.0
+    pad_width_m: PositiveFloat = 0.016
+
+
+class HandSpecIn(_Strict):
+    """The hand: xacro arguments and overrides of `hand_description/mechanics.yaml`."""
+
+    args: dict[str, str | float | int] = {}
+    mechanics: dict[str, float | list[float]] = {}
+
+
+class Timing(_Strict):
+    """Time step and the phases of a trial."""
+
+    timestep_s: Annotated[float, Field(gt=0.0, le=0.01)] = 1e-3
+    close_time_s: PositiveFloat = 1.0
+    hold_time_s: NonNegativeFloat = 0.5
+    normal_force_n: PositiveFloat = 1.0
+    ramp_rate_ns: PositiveFloat = 1.0
+    max_squeeze_n: PositiveFloat = 5.5
+
+
+class Experiment(_Strict):
+    """One experiment: what is simulated, in which engines, over which sweep."""
+
+    schema_version: Literal[1]
+    name: Annotated[str, Field(pattern=r"^[a-z0-9_]+$")]
+    description: str
+    paper: str = Field(description="where in the paper, e.g. 'Sec. IV-A, Figs. 6-7'")
+    kind: Literal["acquisition", "friction", "pinch", "suction_curve", "pinch_map"]
+    engines: list[str]
+    hand: HandSpecIn = HandSpecIn()
+    object: ObjectSpec | None = None
+    medium: Medium = Medium()
+    pump: PumpSpec = PumpSpec()
+    orifice: OrificeSpec = OrificeSpec()
+    conditions: list[str] = []
+    friction_state: Literal["static", "dynamic"] = "static"
+    friction_under_suction: bool = False
+    timing: Timing = Timing()
+    sweep: Sweep = Sweep()
+    solver: dict[str, dict[str, Any]] = {}
+    claims: list[str] = []
+    tags: list[str] = []
+    profiles: dict[str, dict[str, Any]] = {}
+
+    @field_validator("engines")
+    @classmethod
+    def _known_engines(cls, engines: list[str]) -> list[str]:
+        for engine in engines:
+            if engine not in ENGINES and engine != "analytic":
+                raise ValueError(
+                    f"unknown engine {engine!r}; valid: {', '.join(ENGINES)}, analytic"
+                )
+        if not engines:
+            raise ValueError("at least one engine is needed")
+        return engines
+
+    @field_validator("profiles")
+    @classmethod
+    def _known_profiles(cls, profiles: dict[str, dict[str, Any]]) -> dict[str, dict[str, Any]]:
+        for name in profiles:
+            if name not in PROFILES:
+                raise ValueError(f"unknown profile {name!r}; valid: {', '.join(PROFILES)}")
+        return profiles
+
+    @model_validator(mode="after")
+    def _consistent(self):
+        valid = {
+            "acquisition": ACQUISITION_CONDITIONS,
+            "pinch": PINCH_CONDITIONS,
+        }.get(self.kind)
+        for condition in self.conditions:
+            if valid is not None and condition not in valid:
+                raise ValueError(
+                    f"unknown condition {condition!r} for a {self.kind} experiment; "
+                    f"valid: {', '.join(valid)}"
+                )
+        if self.kind == "acquisition" and (self.object is None or self.sweep.grid is None):
+            raise ValueError("an acquisition experiment needs an object and a sweep.grid")
+        if self.kind == "pinch_map" and self.engines != ["analytic"]:
+            raise ValueError("a pinch_map experiment is analytic: engines must be [analytic]")
+        for engine in self.solver:
+            if engine not in ENGINES:
+                raise ValueError(f"solver settings for unknown engine {engine!r}")
+        if self.kind in ("acquisition", "pinch") and not self.conditions:
+            raise ValueError(f"a {self.kind} experiment needs at least one condition")
+        return self
+
+    @field_validator("claims")
+    @classmethod
+    def _known_claims(cls, claims: list[str]) -> list[str]:
+        from harness.claims import load_published
+
+        known = {claim.id for claim in load_published().claims}
+        for claim in claims:
+            if claim not in known:
+                raise ValueError(f"unknown claim {claim!r} (not in results/published/stuart2019.yaml)")
+        return claims
+
+    def content_hash(self) -> str:
+        """Hash of the experiment's resolved content (changes when anything changes)."""
+        text = json.dumps(self.model_dump(mode="json"), sort_keys=True)
+        return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def json_schema() -> dict[str, Any]:
+    """The JSON Schema of an experiment file."""
+    return Experiment.model_json_schema()
+
+
+def _line_map(text: str) -> dict[tuple, int]:
+    """(key path) -> 1-based line, from the YAML node tree."""
+    lines: dict[tuple, int] = {}
+
+    def walk(node, path):
+        lines[path] = node.start_mark.line + 1
+        if isinstance(node, yaml.MappingNode):
+            for key, value in node.value:
+                lines[path + (key.value,)] = key.start_mark.line + 1
+                walk(value, path + (key.value,))
+                lines[path + (key.value,)] = key.start_mark.line + 1
+        elif isinstance(node, yaml.SequenceNode):
+            for i, item in enumerate(node.value):
+                walk(item, path + (i,))
+
+    root = yaml.compose(text, Loader=yaml.SafeLoader)
+    if root is not None:
+        walk(root, ())
+    return lines
+
+
+def _deep_merge(base: dict, override: dict) -> dict:
+    merged = dict(base)
+    for key, value in override.items():
+        if isinstance(value, dict) and isinstance(merged.get(key), dict):
+            merged[key] = _deep_merge(merged[key], value)
+        else:
+            merged[key] = value
+    return merged
+
+
+def read_yaml(path: Path) -> tuple[dict, dict[tuple, int]]:
+    """Safely parse an experiment file; `ExperimentError` for anything that is not a mapping."""
+    name = str(path)
+    if not path.exists():
+        raise ExperimentError([(name, None, "<file>", "no such file")])
+    if path.is_dir():
+        raise ExperimentError([(name, None, "<file>", "is a directory, not a YAML file")])
+    text = path.read_text(encoding="utf-8", errors="replace")
+    if not text.strip():
+        raise ExperimentError([(name, None, "<file>", "empty file, expected an experiment")])
+    try:
+        data = yaml.safe_load(text)
+        lines = _line_map(text)
+    except yaml.constructor.ConstructorError as exc:
+        line = exc.problem_mark.line + 1 if exc.problem_mark else None
+        raise ExperimentError(
+            [(name, line, "<yaml>", f"tag not allowed (YAML is loaded safely): {exc.problem}")]
+        ) from None
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        line = mark.line + 1 if mark else None
+        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+        raise ExperimentError([(name, line, "<yaml>", f"not valid YAML: {problem}")]) from None
+    if not isinstance(data, dict):
+        kind = type(data).__name__
+        raise ExperimentError([(name, 1, "<file>", f"expected a mapping of keys, got {kind}")])
+    return data, lines
+
+
+def load_experiment(path: str | Path, profile: str | None = None) -> Experiment:
+    """Read, merge the profile, and validate an experiment file."""
+    path = Path(path)
+    data, lines = read_yaml(path)
+    problems = _validate(path, data, lines, None)
+    if problems:
+        raise ExperimentError(problems)
+    if profile is not None:
+        if profile not in PROFILES:
+            raise ExperimentError(
+                [(str(path), None, "profile", f"unknown profile {profile!r}; valid: "
+                  + ", ".join(PROFILES))]
+            )
+        override = data.get("profiles", {}).get(profile, {})
+        merged = _deep_merge(data, override)
+        problems = _validate(path, merged, lines, profile)
+        if problems:
+            raise ExperimentError(problems)
+        return Experiment.model_validate(merged)
+    return Experiment.model_validate(data)
+
+
+def validate_file(path: str | Path) -> list[str]:
+    """Every problem of a file (base and each profile), as `file:line: field: message` lines."""
+    path = Path(path)
+    try:
+        data, lines = read_yaml(path)
+    except ExperimentError as exc:
+        return [_format(*p) for p in exc.problems]
+    problems = _validate(path, data, lines, None)
+    if not problems:
+        for profile, override in (data.get("profiles") or {}).items():
+            if isinstance(override, dict):
+                problems += _validate(path, _deep_merge(data, override), lines, profile)
+    return [_format(*p) for p in problems]
+
+
+def _validate(path: Path, data: dict, lines: dict[tuple, int], profile: str | None):
+    try:
+        Experiment.model_validate(data)
+    except ValidationError as exc:
+        problems = []
+        for err in exc.errors():
+            loc = tuple(err["loc"])
+            loc = tuple(p for p in loc if not (isinstance(p, str) and p[:1].isupper()))
+            field = ".".join(str(p) for p in loc) or "<experiment>"
+            if profile is not None:
+                field = f"profiles.{profile} -> {field}"
+            line = None
+            for n in range(len(loc), -1, -1):
+                key = loc[:n]
+                if profile is not None and ("profiles", profile) + key in lines:
+                    line = lines[("profiles", profile) + key]
+                    break
+                if key in lines:
+                    line = lines[key]
+                    break
+            problems.append((str(path), line, field, _message(err)))
+        return problems
+    return []
+
+
+def _message(err: dict) -> str:
+    kind = err["type"]
+    if kind == "extra_forbidden":
+        return "unknown key"
+    if kind == "missing":
+        return "required key is missing"
+    if kind in ("float_type", "int_type", "string_type", "bool_type", "list_type", "dict_type"):
+        got = type(err.get("input")).__name__
+        return f"{err['msg'].lower()}, got {got} {err.get('input')!r}"
+    msg = err["msg"]
+    return msg[len("Value error, ") :] if msg.startswith("Value error, ") else msg
