@@ -119,6 +119,7 @@ class PybulletAdapter:
         self._cid = pybullet.connect(pybullet.DIRECT)
         self._scene: Scene | None = None
         self._steps = 0
+        self._dt = 0.0
 
     # -- lifecycle -------------------------------------------------------------------------
 

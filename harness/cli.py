@@ -113,6 +113,25 @@ def _json_default(value):
     return str(value)
 
 
+def _cmd_validate(args) -> int:
+    from harness.schema import validate_file
+
+    problems = validate_file(args.file)
+    for line in problems:
+        print(line, file=sys.stderr)
+    if problems:
+        return EXIT_BAD_INPUT
+    print(f"{args.file}: ok")
+    return EXIT_OK
+
+
+def _cmd_schema(args) -> int:
+    from harness.schema import json_schema
+
+    print(json.dumps(json_schema(), indent=2))
+    return EXIT_OK
+
+
 def _cmd_reproduce(args) -> int:
     from harness.reproduce import reproduce
 
@@ -150,6 +169,13 @@ def build_parser() -> argparse.ArgumentParser:
     trial.add_argument("--json", action="store_true", help="print one JSON object")
     trial.add_argument("--mcap", help="record the trial to this MCAP file")
     trial.set_defaults(func=_cmd_trial)
+
+    val = sub.add_parser("validate", help="check an experiment file against the schema")
+    val.add_argument("file")
+    val.set_defaults(func=_cmd_validate)
+
+    sch = sub.add_parser("schema", help="print the JSON Schema of experiment files")
+    sch.set_defaults(func=_cmd_schema)
 
     rep = sub.add_parser("reproduce", help="run every paper experiment, score, report")
     rep.add_argument("--profile", choices=("quick", "paper", "ci"), default="quick")

@@ -1,7 +1,8 @@
 """PyBullet adapter: URDF parity with Pinocchio, analytic dynamics, friction, limits, determinism.
 
-Numbers seen on pybullet 3.2.7 (dt = 1 ms): orifice frames vs Pinocchio 3e-17 m; one-step
-Δv, Δω of an off-centre force 1e-16 relative; neutrally buoyant drift 0; box on plate
+Numbers seen on pybullet 3.2.7 (dt = 1 ms): orifice frames vs Pinocchio 6e-17 m; one-step
+Δv, Δω of an off-centre force 2e-16 relative (Bullet integrates in double precision; only its
+float32 link-frame outputs are avoided); neutrally buoyant drift 0; box on plate
 (μ 0.5) slides 1 mm at F/N = 0.506 under a 0.02/s ramp (onset lag ≈ 0.006).
 """
 
@@ -13,6 +14,7 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
+from adapters.base import EngineAdapter
 from adapters.pybullet import PybulletAdapter
 from harness.geometry import make_body, quat_to_matrix
 from harness.hand_model import hand_spec
@@ -92,6 +94,7 @@ def test_solver_settings_and_unknown_key():
     with pytest.raises(ValueError, match="num_solver_iterations"):
         PybulletAdapter({"iterations": 10})
     adapter = PybulletAdapter({"num_solver_iterations": 80})
+    assert isinstance(adapter, EngineAdapter)
     adapter.build(Scene(bodies=(_cylinder(),), timestep_s=2e-3))
     settings = adapter.solver_settings()
     assert settings["num_solver_iterations"] == 80

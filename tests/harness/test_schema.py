@@ -1,0 +1,98 @@
+"""Experiment files: every shipped one validates; bad input gives one line, exit 2, no output."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from harness.cli import main
+from harness.experiments import EXPERIMENTS_DIR, PAPER_EXPERIMENTS, expand
+from harness.schema import load_experiment
+
+SHIPPED = sorted(EXPERIMENTS_DIR.glob("*.yaml")) + sorted(EXPERIMENTS_DIR.glob("examples/*.yaml"))
+GOOD = (EXPERIMENTS_DIR / "pvc_tube_grid.yaml").read_text()
+
+
+@pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.name)
+def test_every_shipped_experiment_validates(path, capsys):
+    assert main(["validate", str(path)]) == 0
+    assert capsys.readouterr().out.strip().endswith("ok")
+
+
+def test_every_paper_experiment_is_shipped():
+    assert {p.stem for p in EXPERIMENTS_DIR.glob("*.yaml")} == set(PAPER_EXPERIMENTS)
+
+
+BAD = {
+    "missing": (None, "no such file"),
+    "empty": ("", "empty file"),
+    "not_yaml": ("a: [1, 2\n", "not valid YAML"),
+    "code_tag": ('!!python/object/apply:os.system ["touch pwned"]\n', "tag not allowed"),
+    "unknown_key": (GOOD.replace("kind: acquisition", "kind: acquisition\ncolour: red"),
+                    "colour: unknown key"),
+    "negative_mass": (GOOD.replace("mass_kg: 0.110", "mass_kg: -0.110"),
+                      "object.mass_kg: Input should be greater than 0"),
+    "string_number": (GOOD.replace("step: 0.005}", 'step: "five"}', 1),
+                      "sweep.grid.x_m.step: input should be a valid number, got str 'five'"),
+    "unknown_engine": (GOOD.replace("engines: [mujoco, pybullet, dart]", "engines: [gazebo]"),
+                       "engines: unknown engine 'gazebo'"),
+}
+
+
+@pytest.mark.parametrize("case", BAD)
+def test_bad_input_is_one_clear_line_exit_2_and_writes_nothing(case, tmp_path, capsys,
+                                                               monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    text, expected = BAD[case]
+    path = tmp_path / f"{case}.yaml"
+    if text is not None:
+        path.write_text(text)
+    before = sorted(p.name for p in tmp_path.rglob("*"))
+    assert main(["validate", str(path)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1, err
+    assert err[0].startswith(f"{path}:")
+    assert expected in err[0]
+    assert "Traceback" not in err[0]
+    assert sorted(p.name for p in tmp_path.rglob("*")) == before
+    assert not (tmp_path / "pwned").exists()
+
+
+def test_error_names_the_line_of_the_field(tmp_path, capsys):
+    path = tmp_path / "neg.yaml"
+    path.write_text(BAD["negative_mass"][0])
+    main(["validate", str(path)])
+    line = next(i + 1 for i, t in enumerate(path.read_text().splitlines()) if "mass_kg" in t)
+    assert capsys.readouterr().err.startswith(f"{path}:{line}: ")
+
+
+def test_schema_command_prints_the_json_schema(capsys):
+    assert main(["schema"]) == 0
+    schema = json.loads(capsys.readouterr().out)
+    assert schema["additionalProperties"] is False
+    assert "mass_kg" in json.dumps(schema)
+
+
+def test_profiles_change_the_sweep_and_the_hash():
+    quick = load_experiment(EXPERIMENTS_DIR / "pvc_tube_grid.yaml", "quick")
+    paper = load_experiment(EXPERIMENTS_DIR / "pvc_tube_grid.yaml", "paper")
+    assert paper.sweep.grid.x_m.step == 0.005 and quick.sweep.grid.x_m.step == 0.02
+    assert quick.content_hash() != paper.content_hash()
+    # 5 mm grid, x in [0, 0.14] mirrored (29 columns), y in [0, 0.12] (25 rows), 3 conditions.
+    assert len(expand(paper, engines=["mujoco"])) == 29 * 25 * 3
+
+
+def test_expansion_is_pure_and_ordered():
+    exp = load_experiment(EXPERIMENTS_DIR / "pump_sweep.yaml", "quick")
+    a, b = expand(exp), expand(exp)
+    assert a == b and len({hash(r) for r in a}) == len(a)
+    # drag rows exist at pump scale 1 only: the baseline of every scale.
+    assert {r.pump_scale for r in a if r.condition == "drag"} == {1.0}
+
+
+def test_example_experiment_runs_unchanged(tmp_path):
+    exp = load_experiment(Path(EXPERIMENTS_DIR / "examples/light_sphere.yaml"), "ci")
+    records = expand(exp, engines=["mujoco"])
+    assert records and all(r.object.shape == "sphere" for r in records)
