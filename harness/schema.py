@@ -24,6 +24,7 @@ PROFILES = ("quick", "paper", "ci")
 TRIAL_KINDS = ("acquisition", "friction", "pinch", "suction_curve", "pinch_map")
 ACQUISITION_CONDITIONS = ("no_hydro", "drag", "drag_suction")
 PINCH_CONDITIONS = ("no_suction", "suction")
+PUBLISHED_NAME = "results/published/stuart2019.yaml"
 
 PositiveFloat = Annotated[float, Field(gt=0.0, allow_inf_nan=False)]
 NonNegativeFloat = Annotated[float, Field(ge=0.0, allow_inf_nan=False)]
@@ -236,7 +237,7 @@ class Experiment(_Strict):
         known = {claim.id for claim in load_published().claims}
         for claim in claims:
             if claim not in known:
-                raise ValueError(f"unknown claim {claim!r} (not in results/published/stuart2019.yaml)")
+                raise ValueError(f"unknown claim {claim!r} (not in {PUBLISHED_NAME})")
         return claims
 
     def content_hash(self) -> str:

@@ -82,7 +82,7 @@ class WaterForces:
         self.suction_n = np.zeros(n)
         self.gap_m = np.full(n, np.inf)
         self.drag_n = 0.0
-        self._zero3 = np.zeros(3)
+        self.net_force_n = np.zeros(3)
         if suction is not None:
             self._pump = (
                 suction.pump.max_flow_m3s,
@@ -137,5 +137,6 @@ class WaterForces:
             for link, f, p, m in zip(self.distal_links, pull, positions, magnitude, strict=True):
                 if m > 0.0:
                     adapter.apply_force(link, -f, p)
+        self.net_force_n = force
         if self.drag or self.suction is not None:
             adapter.apply_force(self.body.name, force, com, torque)
