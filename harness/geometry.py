@@ -166,10 +166,24 @@ class ClosestPoint:
         if self.shape == "box":
             return _box_query(p, np.asarray(self._dims["half_extents_m"]))
         if self.shape == "cylinder":
-            return self._extruded(p, *self._disc_2d(p[:, :2]))
+            return self._cylinder(p)
         if self.shape == "prism":
             return self._extruded(p, *self._triangle_2d(p[:, :2]))
         raise ValueError(f"unknown shape {self.shape!r}")
+
+    def _cylinder(self, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Cylinder: the common case of the per-step loop, in as few array operations as
+        possible (the general extrusion below gives the same answer)."""
+        r = self._dims["radius_m"]
+        half = 0.5 * self._dims["length_m"]
+        rho = np.hypot(p[:, 0], p[:, 1])
+        d_wall = rho - r
+        d_cap = np.abs(p[:, 2]) - half
+        if np.all((d_wall > 0.0) & (d_cap <= 0.0)):  # beside the wall: nearly always
+            closest = p * (r / rho)[:, None]
+            closest[:, 2] = p[:, 2]
+            return d_wall, closest
+        return self._extruded(p, *self._disc_2d(p[:, :2]))
 
     def _disc_2d(self, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         r = self._dims["radius_m"]

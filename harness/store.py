@@ -13,6 +13,10 @@ keys in `done_keys()` and ends with exactly the table an uninterrupted run gives
 another experiment hash are never read, so a changed experiment does not mix old results in.
 One run directory has one writer at a time.
 
+A trial whose outcome is `error` (its run function raised, or its worker died) is stored as
+`<record_key>.error.parquet`: it is in the table, but not done, so the next invocation runs it
+again (after a fix, or when the failure was the machine's); a success replaces it.
+
 `trials.parquet` holds no timestamps; its only columns that differ from run to run are
 `NONDETERMINISTIC_COLUMNS` (wall-clock), which comparisons drop.
 """
@@ -45,6 +49,8 @@ TRIALS_FILE = "trials.parquet"
 RUN_FILE = "run.json"
 PARTS_DIR = "parts"
 KEY_COLUMNS = ("trial_key", "trial_order")
+PART_SUFFIX = ".parquet"
+ERROR_SUFFIX = ".error.parquet"
 REPO_DIR = Path(__file__).resolve().parents[1]
 GIT_ENV = "SUCTIONBENCH_GIT"
 """Set to `0` to skip the git lookup for `run.json` (commit and dirty become null)."""
@@ -159,19 +165,33 @@ class RunStore:
         self.parts_dir = self.out_dir / PARTS_DIR / experiment_hash
         self.started_utc = _utc_now()
 
-    def part_path(self, key: str) -> Path:
-        """The part file of one trial key."""
-        return self.parts_dir / f"{key}.parquet"
+    def part_path(self, key: str, error: bool = False) -> Path:
+        """The part file of one trial key (`error`: of a trial that ended in an error)."""
+        return self.parts_dir / (f"{key}{ERROR_SUFFIX}" if error else f"{key}{PART_SUFFIX}")
+
+    def _part_files(self) -> tuple[set[str], set[str]]:
+        """(keys with a result part, keys with an error part), temporary files ignored."""
+        done: set[str] = set()
+        errors: set[str] = set()
+        if self.parts_dir.is_dir():
+            for p in self.parts_dir.iterdir():
+                name = p.name
+                if name.startswith("."):
+                    continue
+                if name.endswith(ERROR_SUFFIX):
+                    errors.add(name[: -len(ERROR_SUFFIX)])
+                elif name.endswith(PART_SUFFIX):
+                    done.add(name[: -len(PART_SUFFIX)])
+        return done, errors
 
     def done_keys(self) -> set[str]:
-        """Keys of the trials finished for this experiment hash (temporary files ignored)."""
-        if not self.parts_dir.is_dir():
-            return set()
-        return {
-            p.name[: -len(".parquet")]
-            for p in self.parts_dir.iterdir()
-            if p.name.endswith(".parquet") and not p.name.startswith(".")
-        }
+        """Keys of the trials finished for this experiment hash (errors are not finished)."""
+        return self._part_files()[0]
+
+    def error_keys(self) -> set[str]:
+        """Keys of the trials whose last run ended in an error (run again on resume)."""
+        done, errors = self._part_files()
+        return errors - done
 
     def row(self, record: Any, row: dict[str, Any], order: int) -> dict[str, Any]:
         """The table row of one trial: key, order, input columns, result columns."""
@@ -186,16 +206,22 @@ class RunStore:
         """Write one trial's part file atomically; returns its path."""
         full = self.row(record, row, order)
         table = pa.Table.from_pylist([full])
-        path = self.part_path(full["trial_key"])
+        key = full["trial_key"]
+        error = full.get("outcome") == "error"
+        path = self.part_path(key, error=error)
         atomic_write(path, lambda tmp: pq.write_table(table, tmp), suffix=".parquet.tmp")
+        if not error:
+            with contextlib.suppress(FileNotFoundError):
+                self.part_path(key, error=True).unlink()
         return path
 
     def _read_parts(self, order: dict[str, int] | None) -> pa.Table | None:
-        done = self.done_keys()
-        keys = sorted(done) if order is None else [k for k in order if k in done]
+        done, errors = self._part_files()
+        present = done | errors
+        keys = sorted(present) if order is None else [k for k in order if k in present]
         tables = []
         for key in keys:
-            table = pq.read_table(self.part_path(key))
+            table = pq.read_table(self.part_path(key, error=key not in done))
             if order is not None:
                 index = table.schema.get_field_index("trial_order")
                 table = table.set_column(

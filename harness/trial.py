@@ -194,31 +194,81 @@ def classify(
     return "pushed_away" if ever_touched else "missed"
 
 
-def run_acquisition(trial: AcquisitionTrial, recorder=None) -> TrialResult:
-    """Run one acquisition trial; never raises for a simulation that blows up."""
+class HarnessHooks:
+    """Everything the harness does in one step before `adapter.step()`, for every engine.
+
+    Joint state -> tendon and spring torques (`harness.hand`); object state -> drag and
+    suction (`harness.water`); optionally the Table I friction rise while an orifice is
+    blocked. `bench/step_overhead.py` times exactly this against bare stepping.
+    """
+
+    def __init__(self, trial: AcquisitionTrial, adapter, scene: Scene, hand):
+        self.adapter = adapter
+        self.scene = scene
+        self.tendon = TendonHand(
+            hand, HandMechanics.load(**dict(trial.mechanics)), closing_time_s=trial.close_time_s
+        )
+        self.q_open = np.asarray(hand.joint_lower_rad)
+        self.water = None
+        if trial.condition != "no_hydro":
+            self.water = WaterForces(
+                scene.body("object"), hand.distal_link_names, trial.suction_model(), drag=True
+            )
+        self.suction = self.water is not None and self.water.suction is not None
+        self.switch_friction = self.suction and trial.friction_under_suction
+        self.mu_water = scene.pair_mu("hand", "object")
+        self.mu_suction = friction_coefficient(
+            trial.object.material, "suction", trial.friction_state
+        )
+        self.peak_suction_n = 0.0
+        self.peak_drag_n = 0.0
+        self._engaged = False
+
+    def __call__(self, t_s: float):
+        """Set this step's torques and forces; returns the object state and joint angles."""
+        adapter = self.adapter
+        q, qd = adapter.joint_state()
+        adapter.set_joint_torques(self.tendon.torques(t_s, q, qd))
+        state = adapter.body_state("object")
+        water = self.water
+        if water is not None:
+            frames = adapter.frame_poses() if self.suction else None
+            water.apply(adapter, state, quat_to_matrix(state.quat_wxyz), frames)
+            if water.drag_n > self.peak_drag_n:
+                self.peak_drag_n = water.drag_n
+            if self.suction:
+                peak = water.suction_n.max()
+                if peak > self.peak_suction_n:
+                    self.peak_suction_n = float(peak)
+                if self.switch_friction:
+                    engaged = bool((water.gap_m <= 0.0).any())
+                    if engaged != self._engaged:
+                        mu = self.mu_suction if engaged else self.mu_water
+                        adapter.set_pair_friction("hand", "object", mu)
+                        self._engaged = engaged
+        return state, q
+
+
+def prepare(trial: AcquisitionTrial):
+    """Build the engine for a trial, open the hand, and make its per-step hooks."""
     from adapters import make_adapter
 
-    wall_start = time.perf_counter()
     scene, hand = build_scene(trial)
     adapter = make_adapter(trial.engine, dict(trial.solver) or None)
     adapter.build(scene)
-    mechanics = HandMechanics.load(**dict(trial.mechanics))
-    tendon = TendonHand(hand, mechanics, closing_time_s=trial.close_time_s)
-    q_open = np.asarray(hand.joint_lower_rad)
-    adapter.set_joint_state(q_open, np.zeros_like(q_open))
-    condition = trial.condition
-    water = None
-    if condition != "no_hydro":
-        water = WaterForces(
-            scene.body("object"), hand.distal_link_names, trial.suction_model(), drag=True
-        )
-    mu_water = scene.pair_mu("hand", "object")
-    mu_suction = friction_coefficient(trial.object.material, "suction", trial.friction_state)
+    adapter.set_joint_state(np.asarray(hand.joint_lower_rad), np.zeros(len(hand.joint_names)))
+    return adapter, HarnessHooks(trial, adapter, scene, hand)
+
+
+def run_acquisition(trial: AcquisitionTrial, recorder=None) -> TrialResult:
+    """Run one acquisition trial; never raises for a simulation that blows up."""
+    wall_start = time.perf_counter()
+    adapter, hooks = prepare(trial)
+    tendon, water = hooks.tendon, hooks.water
     dt = trial.timestep_s
     n_steps = int(round((trial.close_time_s + trial.hold_time_s) / dt))
     final_window = int(round(_FINAL_WINDOW_S / dt))
-    start = np.asarray(scene.body("object").position_m)
-    peak_suction = peak_drag = 0.0
+    start = np.asarray(hooks.scene.body("object").position_m)
     ever_touched = False
     touching: dict[str, set[str]] = {}
     palm = False
@@ -229,21 +279,7 @@ def run_acquisition(trial: AcquisitionTrial, recorder=None) -> TrialResult:
     try:
         for step in range(n_steps):
             t = step * dt
-            q, qd = adapter.joint_state()
-            adapter.set_joint_torques(tendon.torques(t, q, qd))
-            state = adapter.body_state("object")
-            if water is not None:
-                rotation = quat_to_matrix(state.quat_wxyz)
-                frames = adapter.frame_poses() if water.suction is not None else None
-                water.apply(adapter, state, rotation, frames)
-                peak_drag = max(peak_drag, water.drag_n)
-                if water.suction is not None:
-                    peak_suction = max(peak_suction, float(water.suction_n.max()))
-                    if trial.friction_under_suction:
-                        engaged = bool(np.any(water.gap_m <= 0.0))
-                        adapter.set_pair_friction(
-                            "hand", "object", mu_suction if engaged else mu_water
-                        )
+            state, q = hooks(t)
             if recorder is not None:
                 recorder.record(t, adapter, state, water)
             adapter.step()
@@ -252,7 +288,7 @@ def run_acquisition(trial: AcquisitionTrial, recorder=None) -> TrialResult:
                     diverged = True
                     message = f"diverged at t = {t:.3f} s"
                     break
-                excursions.append((t, tendon.routing @ (q - q_open)))
+                excursions.append((t, tendon.routing @ (q - hooks.q_open)))
                 contacts = _object_contacts(adapter.contacts())
                 if contacts:
                     ever_touched = ever_touched or any(_finger_of(c) for c in contacts)
@@ -281,8 +317,8 @@ def run_acquisition(trial: AcquisitionTrial, recorder=None) -> TrialResult:
         final_position_m=[float(x) for x in final.position_m],
         finger_contacts=counts,
         palm_contact=palm,
-        peak_suction_n=peak_suction,
-        peak_drag_n=peak_drag,
+        peak_suction_n=hooks.peak_suction_n,
+        peak_drag_n=hooks.peak_drag_n,
         engine_version=adapter.engine_version(),
         solver_settings=adapter.solver_settings(),
         closing_time_s=_closing_time(excursions),

@@ -23,8 +23,19 @@ import numpy as np
 
 from harness.geometry import ClosestPoint
 from harness.physics import CYLINDER_DRAG_COEFFICIENT, WATER_DENSITY_KGM3, SuctionModel
-from harness.physics import suction_force as _suction_force
 from harness.scene import BodySpec, BodyState
+
+
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Row-wise cross product of (N, 3) arrays (np.cross costs ~25 us on small inputs)."""
+    return np.stack(
+        [
+            a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1],
+            a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
+            a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0],
+        ],
+        axis=1,
+    )
 
 
 def projected_area_m2(body: BodySpec, direction_local: np.ndarray) -> float:
@@ -83,14 +94,7 @@ class WaterForces:
         self.gap_m = np.full(n, np.inf)
         self.drag_n = 0.0
         self.net_force_n = np.zeros(3)
-        if suction is not None:
-            self._pump = (
-                suction.pump.max_flow_m3s,
-                suction.pump.max_force_n,
-                suction.orifice.diameter_m,
-                suction.orifice.pad_width_m,
-                suction.density_kgm3,
-            )
+        self._law = suction.law() if suction is not None else None
 
     def apply(self, adapter, state: BodyState, rotation: np.ndarray, frames=None) -> None:
         """Compute this step's forces from the object state and orifice frames, apply them.
@@ -113,30 +117,26 @@ class WaterForces:
                 self.drag_n = self.half_rho_cd * area * speed * speed
             else:
                 self.drag_n = 0.0
-        if self.suction is not None and frames is not None:
+        if self._law is not None and frames is not None:
             positions, rotations = frames
-            local = (positions - com) @ rotation
-            gap, closest_local = self.closest.query(local)
-            closest = com + closest_local @ rotation.T
-            to_object = closest - positions
+            rel = positions - com
+            gap, closest_local = self.closest.query(rel @ rotation)
+            closest = closest_local @ rotation.T  # relative to the COM, world axes
+            to_object = closest - rel  # orifice -> closest surface point; its length is the gap
             normals = rotations[:, :, 2]
-            facing = np.einsum("ij,ij->i", to_object, normals)
-            magnitude = _suction_force(gap, *self._pump)
-            magnitude = np.where((gap <= 0.0) | (facing > 0.0), magnitude, 0.0)
-            dist = np.sqrt(np.einsum("ij,ij->i", to_object, to_object))
-            direction = np.where(
-                ((gap > 0.0) & (dist > 0.0))[:, None],
-                to_object / np.where(dist > 0.0, dist, 1.0)[:, None],
-                normals,
+            is_open = gap > 0.0
+            magnitude = self._law(gap)
+            magnitude[is_open & ((to_object * normals).sum(axis=1) <= 0.0)] = 0.0
+            pull = np.where(
+                is_open[:, None], to_object / np.where(is_open, gap, 1.0)[:, None], normals
             )
-            pull = -magnitude[:, None] * direction  # on the object, towards each orifice
-            self.suction_n[:] = magnitude
-            self.gap_m[:] = gap
+            pull *= -magnitude[:, None]  # on the object, towards each orifice
+            self.suction_n = magnitude
+            self.gap_m = gap
             force += pull.sum(axis=0)
-            torque += np.cross(closest - com, pull).sum(axis=0)
-            for link, f, p, m in zip(self.distal_links, pull, positions, magnitude, strict=True):
-                if m > 0.0:
-                    adapter.apply_force(link, -f, p)
+            torque += _cross(closest, pull).sum(axis=0)
+            for i in np.flatnonzero(magnitude):
+                adapter.apply_force(self.distal_links[i], -pull[i], positions[i])
         self.net_force_n = force
         if self.drag or self.suction is not None:
             adapter.apply_force(self.body.name, force, com, torque)

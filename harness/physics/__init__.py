@@ -20,6 +20,7 @@ from harness.physics.pinch import critical_angle, pinch_max_pullout, pinch_squee
 from harness.physics.suction import (
     Orifice,
     Pump,
+    SuctionLaw,
     SuctionModel,
     bernoulli_force,
     orifice_force,
@@ -37,6 +38,7 @@ __all__ = [
     "FrictionEntry",
     "Orifice",
     "Pump",
+    "SuctionLaw",
     "SuctionModel",
     "bernoulli_force",
     "critical_angle",

@@ -347,3 +347,43 @@ class SuctionModel:
                 density_kgm3=self.density_kgm3,
             )
         )
+
+    def law(self) -> SuctionLaw:
+        """Eq. (5) with its coefficients worked out once, for the per-step loop."""
+        k = float(
+            _bernoulli_coefficient(
+                self.pump.max_flow_m3s,
+                self.orifice.diameter_m,
+                self.orifice.pad_width_m,
+                self.density_kgm3,
+            )
+        )
+        return SuctionLaw(k, self.pump.max_force_n, self.transition_distance_m)
+
+
+@dataclass(frozen=True)
+class SuctionLaw:
+    """Eq. (5) with precomputed constants: the same law as `suction_force`, fewer operations.
+
+    `suction_force` validates its inputs and broadcasts every argument; the simulation loop
+    calls this one with the constants fixed, on a handful of gaps per step. Tested equal to
+    `suction_force` to 1e-12 relative.
+
+    Attributes:
+        bernoulli_coefficient: k = Q_max^2 rho ln(d2/d1) / (4 pi) [N m^2], so F_s1 = k / delta^2.
+        max_force_n: F_max [N].
+        transition_distance_m: delta_t [m], eq. (6).
+    """
+
+    bernoulli_coefficient: float
+    max_force_n: float
+    transition_distance_m: float
+
+    def __call__(self, gap_m: NDArray[np.float64]) -> NDArray[np.float64]:
+        """Suction force [N] at an array of gaps [m]."""
+        f_max, delta_t = self.max_force_n, self.transition_distance_m
+        if f_max <= 0.0 or self.bernoulli_coefficient <= 0.0:
+            return np.zeros_like(gap_m)
+        near = f_max * (1.0 - (2.0 / 3.0) * np.maximum(gap_m, 0.0) / delta_t)
+        far = self.bernoulli_coefficient / np.maximum(gap_m, delta_t) ** 2
+        return np.where(gap_m >= delta_t, far, near)

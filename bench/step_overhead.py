@@ -1,0 +1,93 @@
+"""Harness overhead per step: bare engine stepping vs a full harness step, per engine.
+
+The same hand-and-tube model (the centred 48 mm, 110 g tube of Sec. IV-A, drag and suction on)
+is stepped twice in one run: once with the full per-step hooks (joint state, tendon and spring
+torques, object state, four analytic suction gaps and forces, drag; buoyancy is the engine's
+own switch), once bare (`adapter.step()` replaying the joint torques the first pass recorded
+and the forces it applied, so the engine sees exactly the same inputs and follows the same
+trajectory). Reported: microseconds per step and their ratio.
+
+    .venv/bin/python bench/step_overhead.py [--json] [--engines mujoco,pybullet,dart]
+
+Targets (issue 3): ratio <= 2.0 for MuJoCo, <= 1.5 for PyBullet and DART.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import sys
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
+
+from adapters import ENGINES  # noqa: E402
+from harness.trial import AcquisitionTrial, prepare  # noqa: E402
+
+STEPS = 1500
+REPEATS = 3
+
+
+def _harness_pass(trial):
+    adapter, hooks = prepare(trial)
+    inputs = []
+    engine_apply_force = adapter.apply_force
+    forces = []
+
+    def recording_apply_force(target, force_n, point_m, torque_nm=None):
+        forces.append((target, force_n, point_m, torque_nm))
+        engine_apply_force(target, force_n, point_m, torque_nm)
+
+    adapter.apply_force = recording_apply_force
+    t0 = time.perf_counter()
+    for step in range(STEPS):
+        hooks(step * trial.timestep_s)
+        inputs.append((hooks.tendon._tau.copy(), forces[:]))
+        forces.clear()
+        adapter.step()
+    return (time.perf_counter() - t0) / STEPS * 1e6, inputs
+
+
+def _bare_pass(trial, inputs):
+    adapter, _ = prepare(trial)
+    t0 = time.perf_counter()
+    for tau, forces in inputs:
+        adapter.set_joint_torques(tau)
+        for force in forces:
+            adapter.apply_force(*force)
+        adapter.step()
+    return (time.perf_counter() - t0) / STEPS * 1e6
+
+
+def measure(engine: str) -> dict:
+    """Median over repeats of µs/step, harness and bare, in this process."""
+    trial = AcquisitionTrial(engine=engine, condition="drag_suction", x_m=0.0, y_m=0.02)
+    harness, bare = [], []
+    for _ in range(REPEATS):
+        us, inputs = _harness_pass(trial)
+        harness.append(us)
+        bare.append(_bare_pass(trial, inputs))
+    h, b = statistics.median(harness), statistics.median(bare)
+    return {"engine": engine, "bare_us_per_step": b, "harness_us_per_step": h, "ratio": h / b}
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--json", action="store_true")
+    parser.add_argument("--engines", default=",".join(ENGINES))
+    args = parser.parse_args()
+    rows = [measure(e) for e in args.engines.split(",")]
+    if args.json:
+        print(json.dumps({"steps": STEPS, "repeats": REPEATS, "results": rows}))
+    else:
+        print(f"{'engine':10s} {'bare us/step':>13s} {'harness us/step':>16s} {'ratio':>6s}")
+        for r in rows:
+            print(f"{r['engine']:10s} {r['bare_us_per_step']:13.1f} "
+                  f"{r['harness_us_per_step']:16.1f} {r['ratio']:6.2f}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,287 @@
+"""Fingertip friction trial: what each engine makes of Table I's static and dynamic μ (Sec. V-A).
+
+Stuart et al., T-RO 2019, Sec. V-A and Table I: a flat fingertip pad pressed on a flat plate of
+acrylic or 1500-grit sandpaper, in air, water or water with suction flow, pulled tangentially
+until it slips; the static μ is the tangential-to-normal force ratio at breakaway, the dynamic μ
+the ratio while sliding. Here the same test is replayed in each engine with the μ set to Table
+I's values, so that the rows show what the engine's contact model gives back.
+
+Scene: a fixed plate (box 0.2 x 0.2 x 0.01 m, top face at z = 0) and the fingertip pad as a free
+box (16 x 30 x 10 mm, 7 g), resting on it (COM at z = 5 mm). Gravity is on and the pad is
+neutrally buoyant, so the only normal load is the harness's press, N = `normal_force_n` along
+-z at the pad's COM. In the `suction` medium the orifice is taken as sealed (Sec. V-A: "mostly
+blocked flow"), so the suction pulls the pad onto the plate with the blocked-orifice F_max; N is
+the total normal load and includes it: the rig presses with N - F_max (negative when N < F_max:
+the rig then holds back part of the suction) and the suction adds F_max, both along -z at the
+COM, so the engine sees N in every medium and the rows record `press_force_n` and
+`suction_force_n` separately.
+
+Friction: the pad-plate pair μ is held at Table I's static value until slip, then switched to
+the dynamic value with `set_pair_friction`. Slip: tangential COM speed above 1 mm/s or
+tangential displacement above 0.2 mm. The tangential force F_t ramps along +x at the COM from 0
+at `ramp_rate_ns`. Measured:
+    breakaway_ratio  F_t / N at the slip time, the threshold crossing interpolated within the
+                     step (the ramp value at that time);
+    sliding_ratio    mean of (F_t - m a_x) / N over a window after slip (`window_start_s` to
+                     `window_end_s` after breakaway, a_x from finite differences of the pad's
+                     velocity): the friction force the engine produced while sliding. With the
+                     force ramp the pad accelerates at ((μ_s - μ_d) N + F_t') / m after slip and
+                     reaches 5 cm in about 0.07 s at 1 N, so the window is cut by the travel.
+The trial stops at `breakaway_expected + extra_time_s` (breakaway_expected = μ_s N /
+ramp_rate_ns) without slip, or at 5 cm of travel, or at the end of the window.
+
+Outcomes: `slid`, `no_slip` (time limit without slip), `diverged` (NaN or runaway state).
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import asdict, dataclass
+from typing import Any
+
+import numpy as np
+
+from harness.geometry import make_body
+from harness.physics import FRICTION_MATERIALS, FRICTION_MEDIA, Pump, friction_coefficient
+from harness.scene import PairFriction, Scene
+
+OUTCOMES = ("slid", "no_slip", "diverged")
+
+PLATE_HALF_EXTENTS_M = (0.1, 0.1, 0.005)
+PAD_HALF_EXTENTS_M = (0.008, 0.015, 0.005)
+PAD_MASS_KG = 0.007
+SLIP_SPEED_MS = 1e-3
+SLIP_DISPLACEMENT_M = 2e-4
+TRAVEL_LIMIT_M = 0.05
+_RUNAWAY_SPEED_MS = 20.0
+_PAD = "pad"
+_PLATE = "plate"
+
+
+@dataclass(frozen=True)
+class FrictionTrial:
+    """One friction test (Table I cell x engine): a pure, hashable record.
+
+    Attributes:
+        engine: engine name (`adapters.ENGINES`).
+        material: `acrylic` or `sandpaper` (Table I columns).
+        medium: `air`, `water` or `suction` (Table I rows).
+        normal_force_n: total normal load N on the pad [N] (suction included, module docstring).
+        ramp_rate_ns: rate of the tangential force ramp [N/s].
+        timestep_s: time step [s].
+        seed: kept for the record schema; the trial draws no random numbers.
+        solver: engine solver overrides, as (key, value) pairs.
+        max_force_n: blocked-orifice suction F_max [N] in the `suction` medium (RSRX: 1.2 N).
+        window_start_s: start of the sliding window after breakaway [s].
+        window_end_s: end of the sliding window after breakaway [s].
+        extra_time_s: time allowed past the expected breakaway before `no_slip` [s].
+    """
+
+    engine: str
+    material: str
+    medium: str
+    normal_force_n: float = 1.0
+    ramp_rate_ns: float = 1.0
+    timestep_s: float = 1e-3
+    seed: int = 0
+    solver: tuple[tuple[str, Any], ...] = ()
+    max_force_n: float = Pump().max_force_n
+    window_start_s: float = 0.01
+    window_end_s: float = 0.3
+    extra_time_s: float = 0.5
+
+    def __post_init__(self):
+        if self.material not in FRICTION_MATERIALS:
+            raise ValueError(
+                f"unknown material {self.material!r}; valid: {', '.join(FRICTION_MATERIALS)}"
+            )
+        if self.medium not in FRICTION_MEDIA:
+            raise ValueError(f"unknown medium {self.medium!r}; valid: {', '.join(FRICTION_MEDIA)}")
+        if not self.normal_force_n > 0.0 or not self.ramp_rate_ns > 0.0:
+            raise ValueError("normal_force_n and ramp_rate_ns must be > 0")
+
+    @property
+    def mu_static(self) -> float:
+        """Table I static μ of this cell."""
+        return friction_coefficient(self.material, self.medium, "static")
+
+    @property
+    def mu_dynamic(self) -> float:
+        """Table I dynamic μ of this cell."""
+        return friction_coefficient(self.material, self.medium, "dynamic")
+
+    @property
+    def suction_force_n(self) -> float:
+        """The sealed-orifice suction on the pad: F_max in the `suction` medium, else 0."""
+        return self.max_force_n if self.medium == "suction" else 0.0
+
+
+@dataclass
+class FrictionResult:
+    """One row: the μ set and the ratios the engine produced."""
+
+    material: str
+    medium: str
+    normal_force_n: float
+    press_force_n: float
+    suction_force_n: float
+    mu_static_set: float
+    mu_dynamic_set: float
+    breakaway_ratio: float
+    sliding_ratio: float
+    slip_time_s: float
+    outcome: str
+    sliding_samples: int
+    travel_m: float
+    sim_time_s: float
+    steps: int
+    wall_time_s: float
+    engine_version: str
+    solver_settings: dict[str, Any]
+    message: str = ""
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready dict."""
+        return asdict(self)
+
+
+def build_scene(trial: FrictionTrial) -> Scene:
+    """Fixed plate with its top face at z = 0 and the free pad resting on it."""
+    plate = make_body(
+        _PLATE,
+        "box",
+        {"half_extents_m": PLATE_HALF_EXTENTS_M},
+        1.0,
+        position_m=(0.0, 0.0, -PLATE_HALF_EXTENTS_M[2]),
+        fixed=True,
+    )
+    pad = make_body(
+        _PAD,
+        "box",
+        {"half_extents_m": PAD_HALF_EXTENTS_M},
+        PAD_MASS_KG,
+        position_m=(0.0, 0.0, PAD_HALF_EXTENTS_M[2]),
+        neutrally_buoyant=True,
+    )
+    return Scene(
+        bodies=(plate, pad),
+        timestep_s=trial.timestep_s,
+        friction=(PairFriction(_PAD, _PLATE, trial.mu_static),),
+    )
+
+
+def _crossing(prev: float, cur: float, threshold: float) -> float:
+    """Fraction of the step at which a quantity going from `prev` to `cur` crosses `threshold`."""
+    if cur <= prev:
+        return 1.0
+    return float(np.clip((threshold - prev) / (cur - prev), 0.0, 1.0))
+
+
+def run_friction(trial: FrictionTrial) -> FrictionResult:
+    """Run one friction test; never raises for a simulation that blows up (`diverged`)."""
+    from adapters import make_adapter
+
+    wall_start = time.perf_counter()
+    scene = build_scene(trial)
+    adapter = make_adapter(trial.engine, dict(trial.solver) or None)
+    adapter.build(scene)
+    dt = trial.timestep_s
+    normal = trial.normal_force_n
+    mass = scene.body(_PAD).mass_kg
+    mu_s, mu_d = trial.mu_static, trial.mu_dynamic
+    suction = trial.suction_force_n
+    press = normal - suction
+    t_limit = mu_s * normal / trial.ramp_rate_ns + trial.extra_time_s
+    n_steps = int(math.ceil(t_limit / dt))
+    start = np.asarray(scene.body(_PAD).position_m, dtype=float)
+    force = np.zeros(3)
+    force[2] = -normal  # the rig's press plus the sealed orifice's suction, both at the COM
+
+    times: list[float] = []  # start of each step
+    pulls: list[float] = []  # F_t applied during the step
+    vx: list[float] = [0.0]  # pad x velocity at the start of each step (and after the last)
+    slip_time = math.nan
+    slip_step = -1
+    prev_speed = prev_disp = 0.0
+    travel = 0.0
+    outcome, message = "no_slip", ""
+    step = -1
+    try:
+        for step in range(n_steps):
+            t = step * dt
+            f_t = trial.ramp_rate_ns * t
+            state = adapter.body_state(_PAD)
+            force[0] = f_t
+            adapter.apply_force(_PAD, force, state.position_m)
+            adapter.step()
+            after = adapter.body_state(_PAD)
+            p = np.asarray(after.position_m) - start
+            v = np.asarray(after.linear_velocity_ms)
+            if (
+                adapter.diverged()
+                or not (np.all(np.isfinite(p)) and np.all(np.isfinite(v)))
+                or v @ v > _RUNAWAY_SPEED_MS**2
+            ):
+                outcome, message = "diverged", f"diverged at t = {t + dt:.3f} s"
+                break
+            times.append(t)
+            pulls.append(f_t)
+            vx.append(float(v[0]))
+            speed = math.hypot(v[0], v[1])
+            travel = math.hypot(p[0], p[1])
+            if slip_step < 0 and (speed > SLIP_SPEED_MS or travel > SLIP_DISPLACEMENT_M):
+                frac = min(
+                    _crossing(prev_speed, speed, SLIP_SPEED_MS)
+                    if speed > SLIP_SPEED_MS
+                    else 1.0,
+                    _crossing(prev_disp, travel, SLIP_DISPLACEMENT_M)
+                    if travel > SLIP_DISPLACEMENT_M
+                    else 1.0,
+                )
+                slip_time = t + frac * dt
+                slip_step = step
+                adapter.set_pair_friction(_PAD, _PLATE, mu_d)
+                outcome = "slid"
+            prev_speed, prev_disp = speed, travel
+            if slip_step >= 0 and (
+                travel >= TRAVEL_LIMIT_M or t + dt >= slip_time + trial.window_end_s
+            ):
+                break
+    except (FloatingPointError, ValueError, RuntimeError) as exc:
+        outcome, message = "diverged", f"engine failure at step {step}: {exc}"
+
+    breakaway = sliding = math.nan
+    samples = 0
+    if outcome == "slid":
+        breakaway = trial.ramp_rate_ns * slip_time / normal
+        t_arr = np.asarray(times)
+        f_arr = np.asarray(pulls)
+        accel = np.diff(np.asarray(vx)) / dt
+        lo = slip_time + trial.window_start_s
+        hi = slip_time + trial.window_end_s
+        window = (t_arr >= lo) & (t_arr + dt <= hi + 1e-12)
+        samples = int(window.sum())
+        if samples:
+            sliding = float(np.mean(f_arr[window] - mass * accel[window]) / normal)
+    return FrictionResult(
+        material=trial.material,
+        medium=trial.medium,
+        normal_force_n=normal,
+        press_force_n=press,
+        suction_force_n=suction,
+        mu_static_set=mu_s,
+        mu_dynamic_set=mu_d,
+        breakaway_ratio=breakaway,
+        sliding_ratio=sliding,
+        slip_time_s=slip_time,
+        outcome=outcome,
+        sliding_samples=samples,
+        travel_m=travel,
+        sim_time_s=(step + 1) * dt,
+        steps=step + 1,
+        wall_time_s=time.perf_counter() - wall_start,
+        engine_version=adapter.engine_version(),
+        solver_settings=adapter.solver_settings(),
+        message=message,
+    )
