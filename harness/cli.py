@@ -132,10 +132,83 @@ def _cmd_schema(args) -> int:
     return EXIT_OK
 
 
+def _engines_arg(text: str) -> tuple[str, ...]:
+    engines = tuple(e.strip() for e in text.split(",") if e.strip())
+    for engine in engines:
+        if engine not in ENGINES:
+            raise argparse.ArgumentTypeError(
+                f"unknown engine {engine!r}; valid: {', '.join(ENGINES)}"
+            )
+    return engines
+
+
+def _workers_arg(text: str) -> int:
+    value = int(text)
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, got {text!r}")
+    return value
+
+
+def _cmd_run(args) -> int:
+    from harness.reproduce import run_experiment
+    from harness.schema import ExperimentError, load_experiment
+
+    try:
+        experiment = load_experiment(args.file, args.profile)
+    except ExperimentError as exc:
+        raise BadInput(str(exc).splitlines()[0]) from None
+    out = Path(args.out) if args.out else Path("results/runs") / experiment.name
+    table = run_experiment(
+        experiment,
+        out,
+        engines=args.engines,
+        workers=args.workers,
+        executor=args.executor,
+        scheduler=args.scheduler,
+        record=args.record,
+        profile=args.profile,
+    )
+    if table is None:
+        return EXIT_ENGINE
+    print(f"results in {out}/trials.parquet ({len(table)} trials), run.json, log.mcap")
+    return EXIT_OK
+
+
+def _cmd_check(args) -> int:
+    from harness.check import run_check
+
+    return run_check(Path(args.run_dir), as_json=args.json, ci_only=args.ci)
+
+
 def _cmd_reproduce(args) -> int:
     from harness.reproduce import reproduce
 
-    return reproduce(profile=args.profile, engines=args.engines, out=args.out)
+    return reproduce(
+        profile=args.profile,
+        engines=args.engines,
+        out=args.out,
+        workers=args.workers,
+        executor=args.executor,
+        scheduler=args.scheduler,
+    )
+
+
+def _add_execution_args(parser) -> None:
+    parser.add_argument(
+        "--engines",
+        type=_engines_arg,
+        default=tuple(ENGINES),
+        help="comma-separated engines (default: all)",
+    )
+    parser.add_argument("--profile", choices=("quick", "paper", "ci"), default="quick")
+    parser.add_argument(
+        "--workers", type=_workers_arg, default=None, help="worker processes (default: all cores)"
+    )
+    parser.add_argument("--executor", choices=("local", "dask"), default="local")
+    parser.add_argument(
+        "--scheduler", default=None, help="Dask scheduler address (default: a LocalCluster)"
+    )
+    parser.add_argument("--out", default=None, help="output directory")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -177,15 +250,25 @@ def build_parser() -> argparse.ArgumentParser:
     sch = sub.add_parser("schema", help="print the JSON Schema of experiment files")
     sch.set_defaults(func=_cmd_schema)
 
-    rep = sub.add_parser("reproduce", help="run every paper experiment, score, report")
-    rep.add_argument("--profile", choices=("quick", "paper", "ci"), default="quick")
-    rep.add_argument(
-        "--engines",
-        type=lambda s: tuple(e.strip() for e in s.split(",") if e.strip()),
-        default=tuple(ENGINES),
-        help="comma-separated engines (default: all)",
+    run = sub.add_parser("run", help="run one experiment file")
+    run.add_argument("file")
+    _add_execution_args(run)
+    run.add_argument(
+        "--record",
+        choices=("default", "all", "failures", "none"),
+        default="default",
+        help="which trials go to log.mcap",
     )
-    rep.add_argument("--out", default=None, help="output directory")
+    run.set_defaults(func=_cmd_run)
+
+    chk = sub.add_parser("check", help="score a run against the published claims")
+    chk.add_argument("run_dir")
+    chk.add_argument("--json", action="store_true")
+    chk.add_argument("--ci", action="store_true", help="only the claims marked for CI")
+    chk.set_defaults(func=_cmd_check)
+
+    rep = sub.add_parser("reproduce", help="run every paper experiment, score, report")
+    _add_execution_args(rep)
     rep.set_defaults(func=_cmd_reproduce)
     return parser
 

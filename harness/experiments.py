@@ -258,16 +258,12 @@ def expand(exp: Experiment, engines: list[str] | None = None) -> list:
 
 def run_record(record, want_frames: bool = False) -> tuple[dict[str, Any], Any]:
     """Run one record of any kind; returns (row, recorded frames or None)."""
-    from harness.trial import AcquisitionTrial, run_acquisition
+    from harness.trial import AcquisitionTrial
 
     if isinstance(record, AcquisitionTrial):
-        buffer = None
-        if want_frames:
-            from harness.mcap_log import FrameBuffer
+        from harness.runner import acquisition_run_fn
 
-            buffer = FrameBuffer()
-        result = run_acquisition(record, recorder=buffer)
-        return result.to_dict(), (buffer.to_payload() if buffer is not None else None)
+        return acquisition_run_fn(record, want_frames)
     if isinstance(record, PinchMapPoint):
         return run_pinch_map_point(record), None
     kind = type(record).__name__

@@ -656,9 +656,7 @@ class McapLog:
         self.trial_keys: list[str] = []
         self._closed = False
         if metadata:
-            self._writer.add_metadata(
-                "suctionbench", {str(k): str(v) for k, v in metadata.items()}
-            )
+            self._writer.add_metadata("suctionbench", {str(k): str(v) for k, v in metadata.items()})
         atexit.register(self.close)
 
     def __enter__(self) -> McapLog:
@@ -898,4 +896,3 @@ def select_recorded(
                 keys.add(key)
                 counts[group] = counts.get(group, 0) + 1
     return keys
-

@@ -1,41 +1,94 @@
-"""`suctionbench reproduce`: every paper experiment, scored and reported.
+"""`suctionbench run` and `suctionbench reproduce`: experiments into run directories.
 
-Until the declarative experiments exist this runs what exists — the suction law of Fig. 5 and
-the acquisition trial of Sec. IV (the centred 48 mm tube and one 30 cm away) in each engine —
-and says plainly what it ran and what is not there yet.
+A reproduce run directory holds one sub-directory per paper experiment (each a complete
+single-experiment run: `trials.parquet`, `run.json`, `log.mcap`), a top-level `run.json`
+naming them, and, at the end, `report.md` with its figures. Every step resumes: running the
+same command again skips the trials already done.
 """
 
 from __future__ import annotations
 
+import json
 import sys
+import time
+from pathlib import Path
 
-from harness.physics import SuctionModel
+from harness.experiments import EXPERIMENTS_DIR, PAPER_EXPERIMENTS, expand, experiment_params
+from harness.schema import SCHEMA_VERSION, Experiment, load_experiment
 
 
-def reproduce(profile: str = "quick", engines=("mujoco", "pybullet", "dart"), out=None) -> int:
-    """Run what exists; returns the exit code."""
-    from harness.trial import AcquisitionTrial, run_acquisition
+def run_experiment(
+    experiment: Experiment,
+    out: Path,
+    engines=None,
+    workers=None,
+    executor="local",
+    scheduler=None,
+    record="default",
+    profile=None,
+):
+    """Run one validated experiment into `out`; returns its table."""
+    from harness.experiments import run_record
+    from harness.runner import run_records_to_store
 
-    model = SuctionModel()
-    print(
-        f"profile {profile}: suction law eq. (5): "
-        f"delta_t = {model.transition_distance_m * 1e3:.3f} mm, "
-        f"F(0) = {float(model.force(0.0)):.2f} N"
+    records = expand(experiment, list(engines) if engines else None)
+    return run_records_to_store(
+        experiment.name,
+        experiment.content_hash(),
+        records,
+        run_record,
+        out,
+        workers=workers,
+        executor=executor,
+        scheduler=scheduler,
+        record=record,
+        metadata={
+            "profile": profile,
+            "params": experiment_params(experiment),
+            "experiment": experiment.model_dump(mode="json"),
+        },
     )
-    failures = 0
-    for engine in engines:
-        for label, x_m, expect in (("centred tube", 0.0, True), ("tube 30 cm away", 0.3, False)):
-            result = run_acquisition(AcquisitionTrial(engine=engine, x_m=x_m))
-            ok = result.success == expect
-            failures += not ok
-            print(
-                f"  {engine:9s} {label:16s} -> {result.outcome:16s} "
-                f"({result.wall_time_s:.1f} s wall) {'ok' if ok else 'UNEXPECTED'}"
-            )
-    print(
-        "not there yet: the YAML experiments (pvc_tube_grid, mass_sweep, pump_sweep, tilt_5deg, "
-        "triangle_pinch, pinch_map, friction_table), scoring against "
-        "results/published/stuart2019.yaml and the report.",
-        file=sys.stderr,
-    )
-    return 0 if failures == 0 else 1
+
+
+def reproduce(
+    profile: str = "quick",
+    engines=("mujoco", "pybullet", "dart"),
+    out=None,
+    workers=None,
+    executor="local",
+    scheduler=None,
+) -> int:
+    """Every paper experiment at a profile, then the report and the claims; exit code."""
+    out_dir = Path(out) if out else Path("results/runs") / f"reproduce-{profile}"
+    out_dir.mkdir(parents=True, exist_ok=True)
+    start = time.perf_counter()
+    experiments = {}
+    for name in PAPER_EXPERIMENTS:
+        experiment = load_experiment(EXPERIMENTS_DIR / f"{name}.yaml", profile)
+        print(f"[{name}] {experiment.paper}", file=sys.stderr)
+        run_experiment(
+            experiment,
+            out_dir / name,
+            engines=engines,
+            workers=workers,
+            executor=executor,
+            scheduler=scheduler,
+            profile=profile,
+        )
+        experiments[name] = name
+    index = {
+        "schema_version": SCHEMA_VERSION,
+        "kind": "reproduce",
+        "profile": profile,
+        "engines": list(engines),
+        "experiments": experiments,
+    }
+    (out_dir / "run.json").write_text(json.dumps(index, indent=2) + "\n")
+    from harness.check import run_check
+    from harness.report import write_report
+
+    report = write_report(out_dir)
+    print(f"all experiments in {time.perf_counter() - start:.0f} s", file=sys.stderr)
+    run_check(out_dir, as_json=False, ci_only=False)
+    print(f"report: {report}")
+    return 0

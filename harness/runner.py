@@ -135,8 +135,9 @@ class _Progress:
     def summary(self, table, new: int, resumed: int, seconds: float) -> str:
         counts = Counter(str(v) for v in table["outcome"]) if "outcome" in table else Counter()
         outcomes = ", ".join(f"{k} {v}" for k, v in sorted(counts.items())) or "no trials"
+        plural = "" if len(table) == 1 else "s"
         line = (
-            f"{self.name}: {len(table)} trial{'' if len(table) == 1 else 's'} ({new} new, {resumed} resumed) in "
+            f"{self.name}: {len(table)} trial{plural} ({new} new, {resumed} resumed) in "
             f"{seconds:.1f} s: {outcomes}"
         )
         if self.enabled:

@@ -154,9 +154,7 @@ class RunStore:
         experiment_hash: str,
         metadata: dict[str, Any] | None = None,
     ):
-        if not experiment_hash or any(c in experiment_hash for c in "/\\.") or " " in (
-            experiment_hash
-        ):
+        if not experiment_hash or any(c in experiment_hash for c in "/\\. "):
             raise ValueError(f"experiment hash must be a plain token, got {experiment_hash!r}")
         self.out_dir = Path(out_dir)
         self.experiment_name = experiment_name

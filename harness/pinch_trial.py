@@ -1,0 +1,499 @@
+"""Pinch-ejection trial: squeezing a triangular prism until it is pushed out (Sec. V-B).
+
+Stuart et al., T-RO 2019, Sec. V-B, eqs. (7)-(8), Figs. 13-15: two straight fingers pinch a
+neutrally buoyant triangular object of vertex angle alpha on flat fingertip pads. Above the
+critical angle alpha_c = atan(mu) the normal force pushes the object out of the pinch (the
+normal force's component -N sin(alpha) of eq. (7) ejects it) and only suction can hold it, up to
+the squeeze of `harness.physics.pinch_squeeze_limit`. The experiment (inset of Fig. 15): (1)
+close on the object, (2) a gentle ~1 N pinch, (3) the grasp force raised until failure.
+
+Scene (no hand): the prism, its apex towards the palm (-y: the prism of `harness.geometry`
+rotated by pi about z), centroid at the origin; two free, neutrally buoyant flat pads (boxes
+`pad_width_m` x `pad_width_m` x 6 mm, 50 g) flush on the two faces adjacent to the apex, at
+mid-face. Gravity is on; every body is neutrally buoyant. Each pad is a fingertip: the harness
+presses it with the squeeze F_a along its inward normal at its COM and holds its tangential
+position (along the face and along z) and its orientation with a stiff, critically damped PD,
+so the pad moves only along its normal, like a finger pressing. The PD is explicit (forces
+through `apply_force`), so its gains are set from the time step to keep it well inside the
+stability region of the engines' semi-implicit Euler: k dt^2 / m = 0.1 and c = 2 sqrt(k m)
+(c dt / m = 0.63); at dt = 1 ms, k = 5000 N/m, c = 31.6 N s/m. The PD force acts at the pad's
+face centre, on the contact plane, so that it balances the contact friction without a moment;
+the rotational PD uses the same ratios on a pad inertia of 1e-5 kg m^2 (a finger's, not a bare
+pad's: k_r = 1 N m/rad, c_r = 6.3e-3 N m s/rad at 1 ms). The tangential compliance that
+results (0.2 mm per N) is the finger's; the pad face stays flush.
+
+Friction (decided here): the pad-prism μ is Table I's mean for `material`, `friction_state`
+and the medium the contact is in. Without suction that is the trial's `medium` (water: Sec. V-B
+compares "with the model predictions using the friction coefficient mean values in Table I").
+With suction the contact is under suction flow with the orifice sealed, the condition of Table
+I's `suction` row ("in water with suction flow", "mostly blocked flow"), so that row applies
+(`friction_under_suction=True`, the default); set it False to keep the water row with suction.
+The μ is fixed for the whole trial (static or dynamic, as in the two predictions of Fig. 15).
+
+Suction: `harness.water.WaterForces` on the prism, with one orifice frame at each pad's face
+centre (z = the pad's outward normal, towards the prism) and no drag (the test is
+quasi-static). Where the suction's reaction goes is a modelling choice the paper leaves open,
+and it decides which end of eq. (8)'s range F_sc in [0, F_s] the contact sees:
+    `suction_reaction="pads"` (default): the reaction acts on the pads (`distal_links` = the
+        pad names, as in the acquisition trials), so each pad presses with F_a + F_s and the
+        contact normal force is N = F_a + F_s (F_sc = F_s). Eq. (7) then ejects the prism above
+        F_a = F_s mu cos(alpha) / (sin(alpha) - mu cos(alpha)) =
+        `pinch_squeeze_limit` - F_s (`predicted_limit_full_fsc_n`);
+    `suction_reaction="ground"`: the reaction is carried by the hand and arm (the tube), not
+        the pad; N = F_a (F_sc = 0), the case Sec. V-B's failure analysis assumes ("failure will
+        occur after F_sc reaches 0 N"): eq. (7) gives `pinch_squeeze_limit` itself
+        (`predicted_limit_n`).
+
+Sequence: `initial_hold_s` (0.3 s) at `initial_squeeze_n` (the inset's step 2), then F_a ramps
+at `ramp_rate_ns` up to `max_squeeze_n` (5.5 N, Sec. II-A), then `final_hold_s` (0.2 s) at the
+max. The prism is ejected when it has moved more than 5 mm along +y, or when neither pad has
+touched it for two contact samples (10 steps apart). `max_squeeze_n` in the row is the F_a at
+the start of the final excursion (the last step before ejection at which the prism's +y speed
+was at most 1 mm/s), 0 when ejected during the initial hold, `max_squeeze_n` when never
+ejected.
+
+Outcomes: `held`, `ejected` (during the ramp or the final hold), `ejected_initial`, `diverged`.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+import time
+from dataclasses import asdict, dataclass
+from typing import Any
+
+import numpy as np
+
+from harness.geometry import make_body, prism_vertices_2d, quat_to_matrix
+from harness.physics import (
+    FRICTION_MATERIALS,
+    FRICTION_MEDIA,
+    FRICTION_STATES,
+    Orifice,
+    Pump,
+    SuctionModel,
+    critical_angle,
+    friction_coefficient,
+    pinch_squeeze_limit,
+)
+from harness.scene import PairFriction, Scene
+from harness.suction_curve import matrix_to_quat
+from harness.water import WaterForces
+
+CONDITIONS = ("no_suction", "suction")
+SUCTION_REACTIONS = ("pads", "ground")
+OUTCOMES = ("held", "ejected", "ejected_initial", "diverged")
+
+PAD_THICKNESS_M = 0.006
+PAD_MASS_KG = 0.05
+PAD_INERTIA_KGM2 = 1e-5
+PD_STIFFNESS_RATIO = 0.1
+"""k dt^2 / m of the pads' explicit PD (and k_r dt^2 / I); damping is critical."""
+EJECTION_DISPLACEMENT_M = 0.005
+RELEASE_SPEED_MS = 1e-3
+_CONTACT_SAMPLE_STEPS = 10
+_RUNAWAY_SPEED_MS = 20.0
+_PRISM = "prism"
+PADS = ("pad_left", "pad_right")
+
+
+@dataclass(frozen=True)
+class PinchTrial:
+    """One pinch test (vertex angle x condition x friction state x engine): a hashable record.
+
+    Attributes:
+        engine: engine name (`adapters.ENGINES`).
+        vertex_angle_deg: alpha, the angle between each side face and the symmetry axis [deg].
+        condition: `no_suction` or `suction`.
+        friction_state: `static` or `dynamic` (Table I column, fixed for the trial).
+        material: `acrylic` or `sandpaper`.
+        medium: Table I row without suction (`water`; `air` for a dry check).
+        initial_squeeze_n: F_a of the initial hold [N] (Fig. 15 inset: ~1 N).
+        max_squeeze_n: largest F_a [N] (Sec. II-A: ~5.5 N pinch).
+        ramp_rate_ns: F_a ramp rate after the initial hold [N/s].
+        side_length_m: length of the two faces adjacent to the apex [m].
+        length_m: extrusion length of the prism [m].
+        mass_kg: prism mass [kg] (neutrally buoyant).
+        max_flow_m3s, max_force_n, pump_scale, orifice_diameter_m, pad_width_m: the suction
+            law (RSRX defaults, Fig. 5); `pad_width_m` is also the pads' width.
+        friction_under_suction: with suction, use Table I's `suction` row (module docstring).
+        suction_reaction: `pads` or `ground`, where the suction's reaction acts.
+        initial_hold_s: duration of the initial hold [s].
+        final_hold_s: duration of the hold at `max_squeeze_n` [s].
+        timestep_s: time step [s].
+        seed: kept for the record schema; the trial draws no random numbers.
+        solver: engine solver overrides, as (key, value) pairs.
+    """
+
+    engine: str
+    vertex_angle_deg: float
+    condition: str
+    friction_state: str
+    material: str = "acrylic"
+    medium: str = "water"
+    initial_squeeze_n: float = 1.0
+    max_squeeze_n: float = 5.5
+    ramp_rate_ns: float = 2.0
+    side_length_m: float = 0.06
+    length_m: float = 0.03
+    mass_kg: float = 0.03
+    max_flow_m3s: float = Pump().max_flow_m3s
+    max_force_n: float = Pump().max_force_n
+    pump_scale: float = 1.0
+    orifice_diameter_m: float = Orifice().diameter_m
+    pad_width_m: float = Orifice().pad_width_m
+    friction_under_suction: bool = True
+    suction_reaction: str = "pads"
+    initial_hold_s: float = 0.3
+    final_hold_s: float = 0.2
+    timestep_s: float = 1e-3
+    seed: int = 0
+    solver: tuple[tuple[str, Any], ...] = ()
+
+    def __post_init__(self):
+        for kind, value, valid in (
+            ("condition", self.condition, CONDITIONS),
+            ("friction_state", self.friction_state, FRICTION_STATES),
+            ("material", self.material, FRICTION_MATERIALS),
+            ("medium", self.medium, FRICTION_MEDIA),
+            ("suction_reaction", self.suction_reaction, SUCTION_REACTIONS),
+        ):
+            if value not in valid:
+                raise ValueError(f"unknown {kind} {value!r}; valid: {', '.join(valid)}")
+        if not 0.0 < self.vertex_angle_deg < 90.0:
+            raise ValueError("vertex_angle_deg must be in (0, 90)")
+
+    @property
+    def alpha_rad(self) -> float:
+        """The vertex angle alpha [rad]."""
+        return math.radians(self.vertex_angle_deg)
+
+    @property
+    def contact_medium(self) -> str:
+        """The Table I row of the pad-prism contact (module docstring)."""
+        if self.condition == "suction" and self.friction_under_suction:
+            return "suction"
+        return self.medium
+
+    @property
+    def mu(self) -> float:
+        """The pad-prism friction coefficient (Table I mean)."""
+        return friction_coefficient(self.material, self.contact_medium, self.friction_state)
+
+    def suction_model(self) -> SuctionModel | None:
+        """The fingertip suction law, None without suction."""
+        if self.condition != "suction":
+            return None
+        pump = Pump(self.max_flow_m3s, self.max_force_n).scaled(self.pump_scale)
+        return SuctionModel(pump, Orifice(self.orifice_diameter_m, self.pad_width_m))
+
+    @property
+    def suction_force_n(self) -> float:
+        """F_s of eq. (7): the sealed orifice's pull, the pump's F_max; 0 without suction."""
+        model = self.suction_model()
+        return 0.0 if model is None else model.pump.max_force_n
+
+
+@dataclass
+class PinchResult:
+    """One row: the squeeze the pinch held, the outcome and eq. (7)'s predictions."""
+
+    vertex_angle_deg: float
+    condition: str
+    friction_state: str
+    material: str
+    contact_medium: str
+    mu: float
+    critical_angle_deg: float
+    suction_reaction: str
+    suction_force_n: float
+    max_squeeze_n: float
+    ejected: bool
+    outcome: str
+    predicted_limit_n: float
+    predicted_limit_full_fsc_n: float
+    ejection_time_s: float
+    prism_displacement_m: float
+    mean_suction_n: float
+    pad_tangential_error_m: float
+    sim_time_s: float
+    steps: int
+    wall_time_s: float
+    engine_version: str
+    solver_settings: dict[str, Any]
+    message: str = ""
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready dict."""
+        return asdict(self)
+
+
+def predicted_limits(trial: PinchTrial) -> tuple[float, float]:
+    """Eq. (7)'s squeeze limits, clipped to `max_squeeze_n`: F_sc = 0 and F_sc = F_s.
+
+    Returns:
+        (`pinch_squeeze_limit(alpha, mu, F_s)`, the same with the contact pressed by the full
+        suction, F_s mu cos(alpha) / (sin(alpha) - mu cos(alpha))), both clipped to
+        [0, max_squeeze_n]; below alpha_c both are `max_squeeze_n` (any squeeze holds).
+    """
+    f_s = trial.suction_force_n
+    limit = float(pinch_squeeze_limit(trial.alpha_rad, trial.mu, f_s))
+    full = limit - f_s if math.isfinite(limit) else limit
+    return (
+        float(np.clip(limit, 0.0, trial.max_squeeze_n)),
+        float(np.clip(full, 0.0, trial.max_squeeze_n)),
+    )
+
+
+def _pad_frames(trial: PinchTrial) -> list[tuple[np.ndarray, np.ndarray]]:
+    """World (COM, rotation) of each pad, flush at mid-face; rotation z = inward face normal."""
+    corners = prism_vertices_2d(trial.alpha_rad, trial.side_length_m)
+    flip = np.diag([-1.0, -1.0])  # the prism rotated by pi about z: apex towards -y
+    apex, right, left = (flip @ c for c in corners)
+    out = []
+    for base in (left, right):  # world -x side first: pad_left
+        mid = 0.5 * (apex + base)
+        tangent = (base - apex) / np.linalg.norm(base - apex)
+        outward = np.array([tangent[1], -tangent[0]])
+        if outward @ mid < 0.0:
+            outward = -outward
+        z_axis = np.array([-outward[0], -outward[1], 0.0])
+        x_axis = np.array([tangent[0], tangent[1], 0.0])
+        y_axis = np.cross(z_axis, x_axis)
+        rotation = np.column_stack([x_axis, y_axis, z_axis])
+        com = np.array([mid[0], mid[1], 0.0]) - 0.5 * PAD_THICKNESS_M * z_axis
+        out.append((com, rotation))
+    return out
+
+
+def build_scene(trial: PinchTrial) -> Scene:
+    """The prism (apex towards -y) and the two pads flush on the faces adjacent to the apex."""
+    prism = make_body(
+        _PRISM,
+        "prism",
+        {
+            "vertex_angle_rad": trial.alpha_rad,
+            "side_length_m": trial.side_length_m,
+            "length_m": trial.length_m,
+        },
+        trial.mass_kg,
+        quat_wxyz=(0.0, 0.0, 0.0, 1.0),
+        neutrally_buoyant=True,
+    )
+    half = 0.5 * trial.pad_width_m
+    bodies = []
+    for name, (com, rotation) in zip(PADS, _pad_frames(trial), strict=True):
+        pad = make_body(
+            name,
+            "box",
+            {"half_extents_m": (half, half, 0.5 * PAD_THICKNESS_M)},
+            PAD_MASS_KG,
+            position_m=com,
+            quat_wxyz=matrix_to_quat(rotation),
+            neutrally_buoyant=True,
+        )
+        bodies.append(dataclasses.replace(pad, inertia_diag_kgm2=(PAD_INERTIA_KGM2,) * 3))
+    mu = trial.mu
+    return Scene(
+        bodies=(*bodies, prism),
+        timestep_s=trial.timestep_s,
+        friction=(
+            PairFriction(PADS[0], _PRISM, mu),
+            PairFriction(PADS[1], _PRISM, mu),
+            PairFriction(PADS[0], PADS[1], 1.0),
+        ),
+    )
+
+
+def rotation_vector(rotation: np.ndarray) -> np.ndarray:
+    """Axis times angle (rad) of a rotation matrix (the log map), for the orientation PD."""
+    cos = float(np.clip(0.5 * (np.trace(rotation) - 1.0), -1.0, 1.0))
+    angle = math.acos(cos)
+    skew = np.array(
+        [
+            rotation[2, 1] - rotation[1, 2],
+            rotation[0, 2] - rotation[2, 0],
+            rotation[1, 0] - rotation[0, 1],
+        ]
+    )
+    if angle < 1e-6:
+        return 0.5 * skew
+    if math.pi - angle < 1e-6:
+        axis = np.sqrt(np.maximum(np.diag(rotation) + 1.0, 0.0) / 2.0)
+        axis[1] = math.copysign(axis[1], rotation[0, 1] + 1e-300)
+        axis[2] = math.copysign(axis[2], rotation[0, 2] + 1e-300)
+        return angle * axis / np.linalg.norm(axis)
+    return angle / (2.0 * math.sin(angle)) * skew
+
+
+class _PadDrive:
+    """One fingertip: squeeze along the pad's normal, explicit PD on everything else."""
+
+    def __init__(self, name: str, com: np.ndarray, rotation: np.ndarray, dt: float):
+        self.name = name
+        self.com0 = com
+        self.rot0 = rotation
+        self.normal = rotation[:, 2]
+        self.face_offset = 0.5 * PAD_THICKNESS_M
+        self.k = PD_STIFFNESS_RATIO * PAD_MASS_KG / (dt * dt)
+        self.c = 2.0 * math.sqrt(self.k * PAD_MASS_KG)
+        self.k_rot = PD_STIFFNESS_RATIO * PAD_INERTIA_KGM2 / (dt * dt)
+        self.c_rot = 2.0 * math.sqrt(self.k_rot * PAD_INERTIA_KGM2)
+        self.tangential_error_m = 0.0
+
+    def apply(self, adapter, state, squeeze_n: float) -> np.ndarray:
+        """Apply this step's squeeze and PD; returns the pad's face centre (the orifice)."""
+        n = self.normal
+        p = np.asarray(state.position_m)
+        v = np.asarray(state.linear_velocity_ms)
+        err = p - self.com0
+        err_t = err - (err @ n) * n
+        v_t = v - (v @ n) * n
+        self.tangential_error_m = float(np.linalg.norm(err_t))
+        rotation = quat_to_matrix(state.quat_wxyz)
+        face = p + self.face_offset * rotation[:, 2]
+        hold = -self.k * err_t - self.c * v_t
+        torque = -self.k_rot * rotation_vector(rotation @ self.rot0.T) - self.c_rot * np.asarray(
+            state.angular_velocity_rads
+        )
+        adapter.apply_force(self.name, squeeze_n * n, p)
+        adapter.apply_force(self.name, hold, face, torque)
+        return face, rotation
+
+
+class _PrismOnly:
+    """Forwards only the prism's forces: the suction reaction is grounded (`ground`)."""
+
+    def __init__(self, adapter):
+        self._adapter = adapter
+
+    def apply_force(self, target, force_n, point_m, torque_nm=None) -> None:
+        if target == _PRISM:
+            self._adapter.apply_force(target, force_n, point_m, torque_nm)
+
+
+def _squeeze_at(trial: PinchTrial, t: float) -> float:
+    if t < trial.initial_hold_s:
+        return trial.initial_squeeze_n
+    return min(
+        trial.initial_squeeze_n + trial.ramp_rate_ns * (t - trial.initial_hold_s),
+        trial.max_squeeze_n,
+    )
+
+
+def run_pinch(trial: PinchTrial) -> PinchResult:
+    """Run one pinch test; never raises for a simulation that blows up (`diverged`)."""
+    from adapters import make_adapter
+
+    wall_start = time.perf_counter()
+    scene = build_scene(trial)
+    adapter = make_adapter(trial.engine, dict(trial.solver) or None)
+    adapter.build(scene)
+    dt = trial.timestep_s
+    drives = [
+        _PadDrive(name, com, rotation, dt)
+        for name, (com, rotation) in zip(PADS, _pad_frames(trial), strict=True)
+    ]
+    model = trial.suction_model()
+    water = None
+    target = adapter
+    if model is not None:
+        water = WaterForces(scene.body(_PRISM), PADS, model, drag=False)
+        if trial.suction_reaction == "ground":
+            target = _PrismOnly(adapter)
+    ramp_s = max(trial.max_squeeze_n - trial.initial_squeeze_n, 0.0) / trial.ramp_rate_ns
+    t_end = trial.initial_hold_s + ramp_s + trial.final_hold_s
+    n_steps = int(round(t_end / dt))
+    start = np.asarray(scene.body(_PRISM).position_m, dtype=float)
+    positions = np.zeros((2, 3))
+    rotations = np.zeros((2, 3, 3))
+    squeezes: list[float] = []
+    speeds_y: list[float] = []
+    suction_sum = 0.0
+    untouched_samples = 0
+    ejected_at = -1
+    outcome, message = "held", ""
+    step = -1
+    displacement = 0.0
+    try:
+        for step in range(n_steps):
+            t = step * dt
+            f_a = _squeeze_at(trial, t)
+            for i, drive in enumerate(drives):
+                face, rotation = drive.apply(adapter, adapter.body_state(drive.name), f_a)
+                positions[i] = face
+                rotations[i] = rotation
+            prism = adapter.body_state(_PRISM)
+            if water is not None:
+                water.apply(target, prism, quat_to_matrix(prism.quat_wxyz), (positions, rotations))
+                suction_sum += float(water.suction_n.mean())
+            adapter.step()
+            after = adapter.body_state(_PRISM)
+            p = np.asarray(after.position_m) - start
+            v = np.asarray(after.linear_velocity_ms)
+            if (
+                adapter.diverged()
+                or not (np.all(np.isfinite(p)) and np.all(np.isfinite(v)))
+                or v @ v > _RUNAWAY_SPEED_MS**2
+            ):
+                outcome, message = "diverged", f"diverged at t = {t + dt:.3f} s"
+                break
+            squeezes.append(f_a)
+            speeds_y.append(float(v[1]))
+            displacement = float(p[1])
+            lost = False
+            if step % _CONTACT_SAMPLE_STEPS == _CONTACT_SAMPLE_STEPS - 1:
+                touching = any(_PRISM in (c.body_a, c.body_b) for c in adapter.contacts())
+                untouched_samples = 0 if touching else untouched_samples + 1
+                lost = untouched_samples >= 2
+            if displacement > EJECTION_DISPLACEMENT_M or lost:
+                ejected_at = step
+                in_initial = t + dt <= trial.initial_hold_s + 1e-12
+                outcome = "ejected_initial" if in_initial else "ejected"
+                message = "prism displaced 5 mm along +y" if not lost else "lost contact"
+                break
+    except (FloatingPointError, ValueError, RuntimeError) as exc:
+        outcome, message = "diverged", f"engine failure at step {step}: {exc}"
+
+    ejected = outcome in ("ejected", "ejected_initial")
+    if outcome == "held":
+        held = trial.max_squeeze_n
+    elif outcome == "ejected_initial":
+        held = 0.0
+    elif outcome == "ejected":
+        speeds = np.asarray(speeds_y)
+        calm = np.flatnonzero(speeds <= RELEASE_SPEED_MS)
+        release = int(calm[-1]) if calm.size else 0
+        released_in_initial = release * dt < trial.initial_hold_s
+        held = 0.0 if released_in_initial else float(squeezes[release])
+    else:
+        held = math.nan
+    limit, limit_full = predicted_limits(trial)
+    n_done = max(step + 1, 1)
+    return PinchResult(
+        vertex_angle_deg=float(trial.vertex_angle_deg),
+        condition=trial.condition,
+        friction_state=trial.friction_state,
+        material=trial.material,
+        contact_medium=trial.contact_medium,
+        mu=trial.mu,
+        critical_angle_deg=math.degrees(float(critical_angle(trial.mu))),
+        suction_reaction=trial.suction_reaction,
+        suction_force_n=trial.suction_force_n,
+        max_squeeze_n=held,
+        ejected=ejected,
+        outcome=outcome,
+        predicted_limit_n=limit,
+        predicted_limit_full_fsc_n=limit_full,
+        ejection_time_s=(ejected_at + 1) * dt if ejected else math.nan,
+        prism_displacement_m=displacement,
+        mean_suction_n=suction_sum / n_done,
+        pad_tangential_error_m=max(d.tangential_error_m for d in drives),
+        sim_time_s=(step + 1) * dt,
+        steps=step + 1,
+        wall_time_s=time.perf_counter() - wall_start,
+        engine_version=adapter.engine_version(),
+        solver_settings=adapter.solver_settings(),
+        message=message,
+    )
