@@ -83,6 +83,8 @@ def _cmd_trial(args) -> int:
         recorder = TrialRecorder.for_single_trial(Path(args.mcap), trial)
     try:
         result = run_acquisition(trial, recorder=recorder)
+        if recorder is not None:
+            recorder.finish(result)
     except ImportError as exc:
         print(f"suctionbench: engine {args.engine!r} is not available: {exc}", file=sys.stderr)
         return EXIT_ENGINE

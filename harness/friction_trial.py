@@ -232,9 +232,7 @@ def run_friction(trial: FrictionTrial) -> FrictionResult:
             travel = math.hypot(p[0], p[1])
             if slip_step < 0 and (speed > SLIP_SPEED_MS or travel > SLIP_DISPLACEMENT_M):
                 frac = min(
-                    _crossing(prev_speed, speed, SLIP_SPEED_MS)
-                    if speed > SLIP_SPEED_MS
-                    else 1.0,
+                    _crossing(prev_speed, speed, SLIP_SPEED_MS) if speed > SLIP_SPEED_MS else 1.0,
                     _crossing(prev_disp, travel, SLIP_DISPLACEMENT_M)
                     if travel > SLIP_DISPLACEMENT_M
                     else 1.0,

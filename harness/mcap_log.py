@@ -448,9 +448,25 @@ def body_primitives(body) -> list[dict[str, Any]]:
 
 
 def scene_description(scene) -> dict[str, Any]:
-    """`{"links": {link: [primitive]}, "bodies": {body: [primitive]}}` of a `Scene`."""
+    """The primitives of a `Scene`, as plain lists.
+
+    Returns:
+        `{"links": {link: [primitive]}, "bodies": {body: [primitive]}, "body_poses": {body:
+        {"position_m", "quat_wxyz"}}}`, the last the bodies' initial poses (used for a body
+        whose state the engine does not report, such as a fixed plate).
+    """
     links = urdf_primitives(scene.hand.urdf_path) if scene.hand is not None else {}
-    return {"links": links, "bodies": {b.name: body_primitives(b) for b in scene.bodies}}
+    return {
+        "links": links,
+        "bodies": {b.name: body_primitives(b) for b in scene.bodies},
+        "body_poses": {
+            b.name: {
+                "position_m": [float(v) for v in b.position_m],
+                "quat_wxyz": [float(v) for v in b.quat_wxyz],
+            }
+            for b in scene.bodies
+        },
+    }
 
 
 # ---------------------------------------------------------------------------------------------
@@ -502,9 +518,9 @@ class FrameBuffer:
         self.link_quat_wxyz.append([matrix_to_quat_wxyz(r) for r in rotations])
         body_pos, body_quat = [], []
         for name in self.body_names:
-            s = state if name == "object" else adapter.body_state(name)
-            body_pos.append(np.asarray(s.position_m, dtype=float).tolist())
-            body_quat.append(np.asarray(s.quat_wxyz, dtype=float).tolist())
+            position, quat = self._body_pose(name, adapter, state)
+            body_pos.append(position)
+            body_quat.append(quat)
         self.body_position_m.append(body_pos)
         self.body_quat_wxyz.append(body_quat)
         if water is not None:
@@ -517,6 +533,20 @@ class FrameBuffer:
             self.suction_n.append([])
             self.gap_m.append([])
             self.drag_n.append(0.0)
+
+    def _body_pose(self, name: str, adapter, state) -> tuple[list[float], list[float]]:
+        if name == "object" and state is not None:
+            s = state
+        else:
+            try:
+                s = adapter.body_state(name)
+            except Exception:  # a body the engine does not report: its initial pose
+                pose = (self.scene_info or {}).get("body_poses", {}).get(name)
+                if pose is None:
+                    raise
+                return list(pose["position_m"]), list(pose["quat_wxyz"])
+        position = np.asarray(s.position_m, dtype=float).tolist()
+        return position, np.asarray(s.quat_wxyz, dtype=float).tolist()
 
     def to_payload(self) -> dict[str, Any]:
         """The samples as a dict of plain lists (the `payload` of `McapLog.write_trial`)."""

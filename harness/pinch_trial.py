@@ -49,10 +49,17 @@ at `ramp_rate_ns` up to `max_squeeze_n` (5.5 N, Sec. II-A), then `final_hold_s` 
 max. The prism is ejected when it has moved more than 5 mm along +y, or when neither pad has
 touched it for two contact samples (10 steps apart). `max_squeeze_n` in the row is the F_a at
 the start of the final excursion (the last step before ejection at which the prism's +y speed
-was at most 1 mm/s), 0 when ejected during the initial hold, `max_squeeze_n` when never
-ejected.
+was at most 1 mm/s, the slip speed of the friction trial), 0 when that excursion began during
+the initial hold, `max_squeeze_n` when never ejected. Before slip the prism creeps at ~0.2 mm/s
+while F_a ramps: the pads' tangential compliance taking up the growing friction.
 
-Outcomes: `held`, `ejected` (during the ramp or the final hold), `ejected_initial`, `diverged`.
+Outcomes: `held`, `ejected` (the excursion began during the ramp or the final hold),
+`ejected_initial`, `diverged`.
+
+Engines (defaults, dt = 1 ms, acrylic): MuJoCo and PyBullet follow eq. (7) within the ramp's
+resolution; DART's default boxed LCP (`lcp_solver="dantzig"`) gives 0.85-0.9 of the set μ
+in this two-sided pinch (alpha_c between 10 and 10.5 deg for μ = 0.20), its `nsgs` solver the
+set μ.
 """
 
 from __future__ import annotations
@@ -456,19 +463,20 @@ def run_pinch(trial: PinchTrial) -> PinchResult:
     except (FloatingPointError, ValueError, RuntimeError) as exc:
         outcome, message = "diverged", f"engine failure at step {step}: {exc}"
 
-    ejected = outcome in ("ejected", "ejected_initial")
+    held = math.nan
     if outcome == "held":
         held = trial.max_squeeze_n
-    elif outcome == "ejected_initial":
-        held = 0.0
     elif outcome == "ejected":
-        speeds = np.asarray(speeds_y)
-        calm = np.flatnonzero(speeds <= RELEASE_SPEED_MS)
-        release = int(calm[-1]) if calm.size else 0
-        released_in_initial = release * dt < trial.initial_hold_s
-        held = 0.0 if released_in_initial else float(squeezes[release])
-    else:
-        held = math.nan
+        # The runaway began after the last calm step; began during the initial hold: initial.
+        calm = np.flatnonzero(np.asarray(speeds_y) <= RELEASE_SPEED_MS)
+        release = int(calm[-1]) + 1 if calm.size else 0
+        if release * dt < trial.initial_hold_s:
+            outcome = "ejected_initial"
+        else:
+            held = float(squeezes[release - 1])
+    if outcome == "ejected_initial":
+        held = 0.0
+    ejected = outcome in ("ejected", "ejected_initial")
     limit, limit_full = predicted_limits(trial)
     n_done = max(step + 1, 1)
     return PinchResult(

@@ -17,10 +17,11 @@ Flattening rules (generic, any dataclass):
   `object.dims=(("radius_m", 0.024),)` -> `object_radius_m` (on a name collision, the full path
   `object_dims_radius_m` is used instead);
 * a dict gets `<name>_<key>`: `finger_contacts["left_rear"]` -> `finger_contacts_left_rear`;
-* a short sequence of numbers gets one column per element, the axis inserted before the unit:
-  `final_position_m` -> `final_x_m`, `final_y_m`, `final_z_m` (`position` is dropped, the axis
-  says it); `half_extents_m` -> `half_extents_x_m`, ...; `quat_wxyz` -> `quat_w`, ... `quat_z`;
-  other lengths are numbered (`gains_0`, `gains_1`);
+* a short sequence of numbers gets one column per element: a 3-vector with a unit gets the
+  axis before the unit, `final_position_m` -> `final_x_m`, `final_y_m`, `final_z_m`
+  (`position` is dropped, the axis says it), `half_extents_m` -> `half_extents_x_m`, ...;
+  a name ending in its axes spells them, `quat_wxyz` -> `quat_w`, ... `quat_z`; others are
+  numbered before the unit, if any (`contact_solref` -> `contact_solref_0`, `_1`);
 * `solver_settings` (a result's dict of engine settings) is kept whole as the JSON string
   column `solver_settings_json`; any other value that is not a scalar becomes `<name>_json`.
 """
@@ -123,7 +124,7 @@ def _sequence_columns(name: str, values: list[Any]) -> dict[str, Any] | None:
     if sep and stem and len(last) == len(values) and set(last) <= set("wxyz"):
         return {f"{stem}_{axis}": v for axis, v in zip(last, values, strict=True)}
     stem, unit = _split_unit(name)
-    if len(values) == 3:
+    if len(values) == 3 and unit:
         if stem.endswith("_position"):
             stem = stem[: -len("_position")]
         return {f"{stem}_{axis}{unit}": v for axis, v in zip(_AXES, values, strict=True)}

@@ -86,8 +86,14 @@ FAKE_SCENE = {
         "object": [
             {"kind": "cylinder", "size_m": [0.06, 0.06, 0.1], "position_m": [0, 0, 0],
              "quat_wxyz": [1, 0, 0, 0]}
-        ]
+        ],
+        "plate": [
+            {"kind": "box", "size_m": [0.2, 0.01, 0.2], "position_m": [0, 0, 0],
+             "quat_wxyz": [1, 0, 0, 0]}
+        ],
     },
+    # the fake adapter reports no state for the plate: its initial pose is used
+    "body_poses": {"plate": {"position_m": [0.0, 0.2, 0.0], "quat_wxyz": [1.0, 0.0, 0.0, 0.0]}},
 }  # fmt: skip
 
 
@@ -244,9 +250,7 @@ def mujoco_trials():
     from harness.trial import AcquisitionTrial
 
     return [
-        AcquisitionTrial(
-            engine="mujoco", condition=c, x_m=x, close_time_s=0.2, hold_time_s=0.05
-        )
+        AcquisitionTrial(engine="mujoco", condition=c, x_m=x, close_time_s=0.2, hold_time_s=0.05)
         for c in ("no_hydro", "drag_suction")
         for x in (0.0, 0.01)
     ]

@@ -147,7 +147,9 @@ def test_run_log_has_foxglove_channels_and_merges_on_resume(tmp_path):
     conforms(tf[0], FRAME_TRANSFORMS_SCHEMA)
     conforms(topics[f"/trial/{key}/scene"][0], SCENE_UPDATE_SCHEMA)
     names = {t["child_frame_id"] for t in tf[0]["transforms"]}
-    assert names == {f"{key}/palm", f"{key}/left_rear_p3", f"{key}/object"}
+    assert names == {f"{key}/palm", f"{key}/left_rear_p3", f"{key}/object", f"{key}/plate"}
+    plate = next(t for t in tf[0]["transforms"] if t["child_frame_id"] == f"{key}/plate")
+    assert plate["translation"] == {"x": 0.0, "y": 0.2, "z": 0.0}
     assert {t["parent_frame_id"] for t in tf[0]["transforms"]} == {"world"}
     assert set(tf[0]["transforms"][0]["rotation"]) == set("xyzw")
     (scene,) = topics[f"/trial/{key}/scene"]

@@ -30,20 +30,27 @@ BAD = {
     "empty": ("", "empty file"),
     "not_yaml": ("a: [1, 2\n", "not valid YAML"),
     "code_tag": ('!!python/object/apply:os.system ["touch pwned"]\n', "tag not allowed"),
-    "unknown_key": (GOOD.replace("kind: acquisition", "kind: acquisition\ncolour: red"),
-                    "colour: unknown key"),
-    "negative_mass": (GOOD.replace("mass_kg: 0.110", "mass_kg: -0.110"),
-                      "object.mass_kg: Input should be greater than 0"),
-    "string_number": (GOOD.replace("step: 0.005}", 'step: "five"}', 1),
-                      "sweep.grid.x_m.step: input should be a valid number, got str 'five'"),
-    "unknown_engine": (GOOD.replace("engines: [mujoco, pybullet, dart]", "engines: [gazebo]"),
-                       "engines: unknown engine 'gazebo'"),
+    "unknown_key": (
+        GOOD.replace("kind: acquisition", "kind: acquisition\ncolour: red"),
+        "colour: unknown key",
+    ),
+    "negative_mass": (
+        GOOD.replace("mass_kg: 0.110", "mass_kg: -0.110"),
+        "object.mass_kg: Input should be greater than 0",
+    ),
+    "string_number": (
+        GOOD.replace("step: 0.005}", 'step: "five"}', 1),
+        "sweep.grid.x_m.step: input should be a valid number, got str 'five'",
+    ),
+    "unknown_engine": (
+        GOOD.replace("engines: [mujoco, pybullet, dart]", "engines: [gazebo]"),
+        "engines: unknown engine 'gazebo'",
+    ),
 }
 
 
 @pytest.mark.parametrize("case", BAD)
-def test_bad_input_is_one_clear_line_exit_2_and_writes_nothing(case, tmp_path, capsys,
-                                                               monkeypatch):
+def test_bad_input_is_one_clear_line_exit_2_and_writes_nothing(case, tmp_path, capsys, monkeypatch):
     monkeypatch.chdir(tmp_path)
     text, expected = BAD[case]
     path = tmp_path / f"{case}.yaml"

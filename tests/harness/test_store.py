@@ -107,7 +107,10 @@ def test_error_trials_are_kept_and_run_again_on_resume(tmp_path, monkeypatch):
                                   record="none", progress=False)  # fmt: skip
     assert second.iloc[3]["outcome"] != "error"
     assert store.error_keys() == set() and len(store.done_keys()) == 4
-    pd.testing.assert_frame_equal(deterministic(first[:3]), deterministic(second[:3]))
+    # the same rows; only dtypes differ (an error row's missing values made ints floats)
+    pd.testing.assert_frame_equal(
+        deterministic(first[:3]), deterministic(second[:3]), check_dtype=False
+    )
 
 
 def test_temporary_and_foreign_files_are_not_results(tmp_path):
