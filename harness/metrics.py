@@ -77,6 +77,7 @@ __all__ = [
     "slice_rows",
     "squeeze_limit_rmse_n",
     "suction_gain_pct",
+    "suction_inputs",
     "suction_model_metrics",
     "two_finger_cells",
 ]
@@ -889,7 +890,18 @@ def _tilt_metrics(df: pd.DataFrame, params: Mapping[str, Any]) -> Metrics:
 # ----------------------------------------------------------------------------- suction curve
 
 
-def _suction_params(params: Mapping[str, Any]) -> dict[str, float]:
+def suction_inputs(params: Mapping[str, Any]) -> dict[str, float]:
+    """The keyword inputs of `harness.physics.suction_force` for an experiment (eq. 5).
+
+    Args:
+        params: ``max_flow_lpm`` (or ``max_flow_m3s``), ``max_force_n``, ``orifice_area_mm2``
+            (or ``orifice_diameter_m``), ``pad_width_m``, ``density_kgm3``; each missing one
+            takes the RSRX default (`harness.physics.Pump`, `harness.physics.Orifice`).
+
+    Returns:
+        ``max_flow_m3s``, ``max_force_n``, ``orifice_diameter_m``, ``pad_width_m``,
+        ``density_kgm3``.
+    """
     pump, orifice = Pump(), Orifice()
     area_mm2 = params.get("orifice_area_mm2")
     diameter = (
@@ -921,7 +933,7 @@ def suction_model_metrics(params: Mapping[str, Any]) -> Metrics:
         ``orifice_diameter_mm``, ``transition_distance_m`` (eq. 6), ``force_at_transition_n``
         and ``tangent_slope_rel_error`` (slopes of both eq. 5 branches at δ_t).
     """
-    p = _suction_params(params)
+    p = suction_inputs(params)
     delta_t = float(transition_distance(**p))
     blocked = float(suction_force(0.0, **p))
     at_t = float(suction_force(delta_t, **p))
@@ -947,7 +959,7 @@ def suction_model_metrics(params: Mapping[str, Any]) -> Metrics:
 def _suction_curve_metrics(df: pd.DataFrame, params: Mapping[str, Any]) -> Metrics:
     """suction_force_curve (Fig. 5, eqs. 2-6) metrics of one engine."""
     out = suction_model_metrics(params)
-    f_max = _suction_params(params)["max_force_n"]
+    f_max = suction_inputs(params)["max_force_n"]
     if {"applied_force_n", "model_force_n"} <= set(df.columns) and len(df) and f_max > 0.0:
         applied = df["applied_force_n"].to_numpy(dtype=float)
         model = df["model_force_n"].to_numpy(dtype=float)
@@ -991,11 +1003,13 @@ def _friction_metric(df: pd.DataFrame, metric: str, cond: Mapping[str, Any]) -> 
         return measured_mu(df, material, str(cond["medium"]), metric.split("_")[1])
     state = str(cond["state"])
     if metric == "suction_increase_pct":
-        return _ratio_pct(measured_mu(df, material, "suction", state),
-                          measured_mu(df, material, "water", state))  # fmt: skip
+        return _ratio_pct(
+            measured_mu(df, material, "suction", state), measured_mu(df, material, "water", state)
+        )
     if metric == "water_change_pct":
-        return _ratio_pct(measured_mu(df, material, "water", state),
-                          measured_mu(df, material, "air", state))  # fmt: skip
+        return _ratio_pct(
+            measured_mu(df, material, "water", state), measured_mu(df, material, "air", state)
+        )
     return None
 
 
@@ -1153,8 +1167,11 @@ def _pinch_map_metrics(df: pd.DataFrame, params: Mapping[str, Any]) -> Metrics:
     alpha_c = np.degrees(np.arctan(mu))
     above = alpha > alpha_c
     if np.any(above):
-        _put(out, "max_pullout_above_critical_no_suction_n",
-             float(df.loc[above, "pullout_no_suction_n"].max()))  # fmt: skip
+        _put(
+            out,
+            "max_pullout_above_critical_no_suction_n",
+            float(df.loc[above, "pullout_no_suction_n"].max()),
+        )
     if len(mu):
         large = alpha > math.degrees(math.atan(float(mu.max())))
         rows = df[large]
@@ -1311,8 +1328,9 @@ def acquisition_slices(df: pd.DataFrame) -> list[dict[str, Any]]:
         One dict per slice with ``condition`` and each of ``object_mass_kg``, ``tilt_deg``,
         ``pump_scale`` that varies in the table.
     """
-    varying = [c for c in ("object_mass_kg", "tilt_deg", "pump_scale")
-               if len(_unique_floats(df, c)) > 1]  # fmt: skip
+    varying = [
+        c for c in ("object_mass_kg", "tilt_deg", "pump_scale") if len(_unique_floats(df, c)) > 1
+    ]
     out: list[dict[str, Any]] = []
     conditions = sorted({str(c) for c in df["condition"].dropna()}) if len(df) else []
     for condition in conditions:
