@@ -217,6 +217,9 @@ def _pinch(exp: Experiment, engines: list[str]) -> list:
             orifice_diameter_m=orifice.diameter_m,
             pad_width_m=orifice.pad_width_m,
             timestep_s=exp.timing.timestep_s,
+            # Sec. V-B: "We assume that suction flow does not apply an adhesive contact force":
+            # the suction pulls the prism, its reaction is carried by the hand, not the pad.
+            suction_reaction="ground",
             seed=seed,
             solver=_solver(exp, engine),
         )

@@ -1125,9 +1125,11 @@ def _pinch_metrics(df: pd.DataFrame, params: Mapping[str, Any]) -> Metrics:
 def critical_angle_from_map_deg(df: pd.DataFrame, mu: float) -> float | None:
     """Where the optimal squeeze switches from maximum to minimum on the Fig. 14 grid.
 
-    Without suction the best pull-out is positive below α_c and 0 above it (Sec. V-B), so the
-    switch lies between the largest grid α with positive no-suction pull-out and the next one;
-    the midpoint is returned.
+    Without suction the best pull-out is positive below α_c and 0 above it (Sec. V-B), and
+    near α_c it falls linearly to 0 (eq. 7: ``F_e = 2 F_a (μ cos α - sin α)``). The switch is
+    bracketed by the largest grid α with positive no-suction pull-out and the next one; inside
+    that bracket it is placed where the straight line through the last two positive points
+    reaches 0 (the bracket's midpoint when only one point is positive).
 
     Args:
         df: pinch_map rows (``vertex_angle_deg``, ``mu``, ``pullout_no_suction_n``).
@@ -1140,11 +1142,16 @@ def critical_angle_from_map_deg(df: pd.DataFrame, mu: float) -> float | None:
     if rows.empty:
         return None
     alpha = rows["vertex_angle_deg"].to_numpy(dtype=float)
-    holds = rows["pullout_no_suction_n"].to_numpy(dtype=float) > 0.0
+    pull = rows["pullout_no_suction_n"].to_numpy(dtype=float)
+    holds = pull > 0.0
     if not holds[0] or holds[-1]:
         return None
     last = int(np.nonzero(holds)[0].max())
-    return 0.5 * (alpha[last] + alpha[last + 1])
+    low, high = alpha[last], alpha[last + 1]
+    if last >= 1 and holds[last - 1] and pull[last - 1] > pull[last]:
+        slope = (pull[last] - pull[last - 1]) / (alpha[last] - alpha[last - 1])
+        return float(min(max(alpha[last] - pull[last] / slope, low), high))
+    return 0.5 * (low + high)
 
 
 def _pinch_map_conditioned(df: pd.DataFrame, metric: str, cond: Mapping[str, Any]):

@@ -57,7 +57,7 @@ Outcomes: `held`, `ejected` (the excursion began during the ramp or the final ho
 `ejected_initial`, `diverged`.
 
 Engines (defaults, dt = 1 ms, acrylic): MuJoCo and PyBullet follow eq. (7) within the ramp's
-resolution; DART's default boxed LCP (`lcp_solver="dantzig"`) gives 0.85-0.9 of the set μ
+resolution; DART's default boxed LCP (`lcp_solver="dantzig"`) gives 0.8-0.9 of the set μ
 in this two-sided pinch (alpha_c between 10 and 10.5 deg for μ = 0.20), its `nsgs` solver the
 set μ.
 """
@@ -314,24 +314,13 @@ def build_scene(trial: PinchTrial) -> Scene:
 
 
 def rotation_vector(rotation: np.ndarray) -> np.ndarray:
-    """Axis times angle (rad) of a rotation matrix (the log map), for the orientation PD."""
-    cos = float(np.clip(0.5 * (np.trace(rotation) - 1.0), -1.0, 1.0))
-    angle = math.acos(cos)
-    skew = np.array(
-        [
-            rotation[2, 1] - rotation[1, 2],
-            rotation[0, 2] - rotation[2, 0],
-            rotation[1, 0] - rotation[0, 1],
-        ]
-    )
-    if angle < 1e-6:
-        return 0.5 * skew
-    if math.pi - angle < 1e-6:
-        axis = np.sqrt(np.maximum(np.diag(rotation) + 1.0, 0.0) / 2.0)
-        axis[1] = math.copysign(axis[1], rotation[0, 1] + 1e-300)
-        axis[2] = math.copysign(axis[2], rotation[0, 2] + 1e-300)
-        return angle * axis / np.linalg.norm(axis)
-    return angle / (2.0 * math.sin(angle)) * skew
+    """Axis times angle (rad, in [0, pi]) of a rotation matrix (the log map), via its quaternion."""
+    w, *v = matrix_to_quat(rotation)
+    v = np.asarray(v)
+    sin_half = float(np.linalg.norm(v))
+    if sin_half < 1e-12:
+        return 2.0 * v  # first order: the angle is 2 |v|
+    return 2.0 * math.atan2(sin_half, w) / sin_half * v
 
 
 class _PadDrive:
@@ -350,7 +339,7 @@ class _PadDrive:
         self.tangential_error_m = 0.0
 
     def apply(self, adapter, state, squeeze_n: float) -> np.ndarray:
-        """Apply this step's squeeze and PD; returns the pad's face centre (the orifice)."""
+        """Apply this step's squeeze and PD; returns the face centre (the orifice) and rotation."""
         n = self.normal
         p = np.asarray(state.position_m)
         v = np.asarray(state.linear_velocity_ms)

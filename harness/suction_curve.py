@@ -31,14 +31,7 @@ import numpy as np
 
 from harness.geometry import make_body, quat_to_matrix
 from harness.hand_model import hand_spec
-from harness.physics import (
-    Orifice,
-    Pump,
-    SuctionModel,
-    bernoulli_force,
-    suction_force,
-    transition_distance,
-)
+from harness.physics import Orifice, Pump, SuctionModel, bernoulli_force, transition_distance
 from harness.scene import PairFriction, Scene
 from harness.water import WaterForces
 
@@ -230,8 +223,10 @@ class _RecordingAdapter:
 
 
 def run_suction_curve(trial: SuctionCurveTrial) -> SuctionCurveResult:
-    """Apply one step of suction to the plate and measure the engine's force; never raises
-    for a simulation that blows up (outcome `diverged`)."""
+    """Run one suction step on the plate and measure the engine's force (Fig. 5).
+
+    Never raises for a simulation that blows up: the outcome is then `diverged`.
+    """
     from adapters import make_adapter
 
     wall_start = time.perf_counter()
@@ -308,5 +303,4 @@ __all__ = [
     "matrix_to_quat",
     "run_suction_curve",
     "suction_curve_rows",
-    "suction_force",
 ]
