@@ -195,9 +195,14 @@ class RunStore:
         """The table row of one trial: key, order, input columns, result columns."""
         inputs = record_columns(record)
         outputs = result_columns(row)
+        # A result may echo an input (a trial reporting its material); the same value is kept
+        # once, a different one is a bug in the trial.
+        for name in set(inputs) & set(outputs):
+            if outputs[name] == inputs[name]:
+                del outputs[name]
         clash = (set(inputs) | set(KEY_COLUMNS)) & set(outputs)
         if clash:
-            raise ValueError(f"result columns clash with input columns: {sorted(clash)}")
+            raise ValueError(f"result columns contradict input columns: {sorted(clash)}")
         return {"trial_key": record_key(record), "trial_order": int(order), **inputs, **outputs}
 
     def write(self, record: Any, row: dict[str, Any], order: int) -> Path:
