@@ -207,7 +207,7 @@ def _pinch(exp: Experiment, engines: list[str]) -> list:
             material=o.material,
             medium=exp.medium.name,
             initial_squeeze_n=exp.timing.normal_force_n,
-            max_squeeze_n=exp.timing.max_squeeze_n,
+            actuator_limit_n=exp.timing.max_squeeze_n,
             ramp_rate_ns=exp.timing.ramp_rate_ns,
             side_length_m=o.side_length_m,
             length_m=o.length_m,

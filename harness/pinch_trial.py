@@ -117,7 +117,7 @@ class PinchTrial:
         material: `acrylic` or `sandpaper`.
         medium: Table I row without suction (`water`; `air` for a dry check).
         initial_squeeze_n: F_a of the initial hold [N] (Fig. 15 inset: ~1 N).
-        max_squeeze_n: largest F_a [N] (Sec. II-A: ~5.5 N pinch).
+        actuator_limit_n: largest F_a [N] (Sec. II-A: ~5.5 N pinch).
         ramp_rate_ns: F_a ramp rate after the initial hold [N/s].
         side_length_m: length of the two faces adjacent to the apex [m].
         length_m: extrusion length of the prism [m].
@@ -127,7 +127,7 @@ class PinchTrial:
         friction_under_suction: with suction, use Table I's `suction` row (module docstring).
         suction_reaction: `pads` or `ground`, where the suction's reaction acts.
         initial_hold_s: duration of the initial hold [s].
-        final_hold_s: duration of the hold at `max_squeeze_n` [s].
+        final_hold_s: duration of the hold at `actuator_limit_n` [s].
         timestep_s: time step [s].
         seed: kept for the record schema; the trial draws no random numbers.
         solver: engine solver overrides, as (key, value) pairs.
@@ -140,7 +140,7 @@ class PinchTrial:
     material: str = "acrylic"
     medium: str = "water"
     initial_squeeze_n: float = 1.0
-    max_squeeze_n: float = 5.5
+    actuator_limit_n: float = 5.5
     ramp_rate_ns: float = 2.0
     side_length_m: float = 0.06
     length_m: float = 0.03
@@ -248,8 +248,8 @@ def predicted_limits(trial: PinchTrial) -> tuple[float, float]:
     limit = float(pinch_squeeze_limit(trial.alpha_rad, trial.mu, f_s))
     full = limit - f_s if math.isfinite(limit) else limit
     return (
-        float(np.clip(limit, 0.0, trial.max_squeeze_n)),
-        float(np.clip(full, 0.0, trial.max_squeeze_n)),
+        float(np.clip(limit, 0.0, trial.actuator_limit_n)),
+        float(np.clip(full, 0.0, trial.actuator_limit_n)),
     )
 
 
@@ -374,7 +374,7 @@ def _squeeze_at(trial: PinchTrial, t: float) -> float:
         return trial.initial_squeeze_n
     return min(
         trial.initial_squeeze_n + trial.ramp_rate_ns * (t - trial.initial_hold_s),
-        trial.max_squeeze_n,
+        trial.actuator_limit_n,
     )
 
 
@@ -398,7 +398,7 @@ def run_pinch(trial: PinchTrial) -> PinchResult:
         water = WaterForces(scene.body(_PRISM), PADS, model, drag=False)
         if trial.suction_reaction == "ground":
             target = _PrismOnly(adapter)
-    ramp_s = max(trial.max_squeeze_n - trial.initial_squeeze_n, 0.0) / trial.ramp_rate_ns
+    ramp_s = max(trial.actuator_limit_n - trial.initial_squeeze_n, 0.0) / trial.ramp_rate_ns
     t_end = trial.initial_hold_s + ramp_s + trial.final_hold_s
     n_steps = int(round(t_end / dt))
     start = np.asarray(scene.body(_PRISM).position_m, dtype=float)
@@ -454,7 +454,7 @@ def run_pinch(trial: PinchTrial) -> PinchResult:
 
     held = math.nan
     if outcome == "held":
-        held = trial.max_squeeze_n
+        held = trial.actuator_limit_n
     elif outcome == "ejected":
         # The runaway began after the last calm step; began during the initial hold: initial.
         calm = np.flatnonzero(np.asarray(speeds_y) <= RELEASE_SPEED_MS)

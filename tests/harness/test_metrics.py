@@ -27,8 +27,17 @@ from harness.physics import friction_coefficient, pinch_max_pullout, pinch_squee
 STEP = 0.01  # 1 cm grid (Sec. IV-B)
 
 
-def grid(region, n=6, step=STEP, engine="mujoco", condition="drag", mass=0.1, tilt=0.0,
-         scale=1.0, two_finger=()):  # fmt: skip
+def grid(
+    region,
+    n=6,
+    step=STEP,
+    engine="mujoco",
+    condition="drag",
+    mass=0.1,
+    tilt=0.0,
+    scale=1.0,
+    two_finger=(),
+):
     """An acquisition table on an n x n grid from x, y = 0; `region(x, y)` says success."""
     rows = []
     for i, j in itertools.product(range(n), range(n)):
@@ -38,13 +47,24 @@ def grid(region, n=6, step=STEP, engine="mujoco", condition="drag", mass=0.1, ti
         if (x, y) in two_finger:
             outcome, ok = "two_finger_grasp", True
         rows.append(
-            {"engine": engine, "condition": condition, "x_m": x, "y_m": y, "object_mass_kg": mass,
-             "tilt_deg": tilt, "pump_scale": scale, "success": ok, "outcome": outcome,
-             "peak_drag_n": 0.01, "closing_time_s": 1.0 if outcome == "missed" else 0.9,
-             "engine_version": f"{engine} 1.0", "solver_settings_json": "{}",
-             "trial_key": f"{engine}-{condition}-{mass}-{tilt}-{scale}-{i}-{j}",
-             "trial_order": len(rows)}
-        )  # fmt: skip
+            {
+                "engine": engine,
+                "condition": condition,
+                "x_m": x,
+                "y_m": y,
+                "object_mass_kg": mass,
+                "tilt_deg": tilt,
+                "pump_scale": scale,
+                "success": ok,
+                "outcome": outcome,
+                "peak_drag_n": 0.01,
+                "closing_time_s": 1.0 if outcome == "missed" else 0.9,
+                "engine_version": f"{engine} 1.0",
+                "solver_settings_json": "{}",
+                "trial_key": f"{engine}-{condition}-{mass}-{tilt}-{scale}-{i}-{j}",
+                "trial_order": len(rows),
+            }
+        )
     return pd.DataFrame(rows)
 
 
@@ -106,7 +126,10 @@ def test_pvc_metrics_known_gains_and_rays():
     assert m["drag_gain_pct"] == pytest.approx(100.0 * 6 / 9)
     # 12 deg ray: (2 cm, 0) is 4.2 mm off the ray (on it), (2 cm, 1 cm) 5.6 mm (off it).
     assert m["ray_reach_drag_12deg_m"] == pytest.approx(0.02 * math.cos(math.radians(12)))
-    assert m["ray_reach_drag_suction_30deg_m"] > m["ray_reach_drag_30deg_m"]
+    # 30 deg ray: (2 cm, 1 cm) is on it in both; the extra row y = 3 cm lies off it.
+    reach_30 = 0.02 * math.cos(math.radians(30)) + 0.01 * math.sin(math.radians(30))
+    assert m["ray_reach_drag_30deg_m"] == pytest.approx(reach_30)
+    assert m["ray_reach_drag_suction_30deg_m"] == pytest.approx(reach_30)
     assert "closing_time_s" not in m  # no empty-hand (missed) trial in the table
     assert "max_fingertip_speed_ms" not in m  # no such column: not computed, not invented
 
@@ -214,9 +237,9 @@ def test_pump_sweep_known_sensitivities():
         parts.append(grid(first_cells(cells), condition="drag_suction", mass=m, scale=s))
     df = pd.concat(parts)
     m = experiment_metrics("pump_sweep", df, {"grid_step_m": STEP, "mirror_x": False})["mujoco"]
-    assert m[metric_key("suction_gain_pct_vs_mass", {"pump_scale": 2.0})] == pytest.approx(
-        [(0.1, 20.0), (1.0, 80.0), (10.0, 0.0)]
-    )
+    at_2x = m[metric_key("suction_gain_pct_vs_mass", {"pump_scale": 2.0})]
+    assert [x for x, _ in at_2x] == [0.1, 1.0, 10.0]
+    assert [g for _, g in at_2x] == pytest.approx([20.0, 80.0, 0.0])
     averaged = m["suction_gain_pct_vs_pump_scale"]
     assert [g for _, g in averaged] == pytest.approx([50 / 3, 100 / 3, 250 / 3])
     assert reduce_series(averaged, "increasing") == pytest.approx(50 / 3)
@@ -265,9 +288,16 @@ def test_friction_metrics_per_condition():
         ("mujoco",), (("air", 0.51, 0.21), ("water", 0.34, 0.20), ("suction", 0.40, 0.23))
     ):
         for _ in range(2):
-            rows.append({"engine": engine, "material": "acrylic", "medium": medium,
-                         "breakaway_ratio": static, "sliding_ratio": dynamic,
-                         "outcome": "slid"})  # fmt: skip
+            rows.append(
+                {
+                    "engine": engine,
+                    "material": "acrylic",
+                    "medium": medium,
+                    "breakaway_ratio": static,
+                    "sliding_ratio": dynamic,
+                    "outcome": "slid",
+                }
+            )
     m = experiment_metrics("friction_table", pd.DataFrame(rows), {})["mujoco"]
     assert m[metric_key("mu_static", {"material": "acrylic", "medium": "air"})] == 0.51
     inc = metric_key("suction_increase_pct", {"material": "acrylic", "state": "static"})
@@ -284,15 +314,28 @@ def pinch_rows(engine="mujoco", state="dynamic", offset_n=0.1):
     mu = friction_coefficient("acrylic", "suction", state)
     rows = []
     for alpha in (8.0, 12.0, 16.0, 20.0, 30.0, 50.0):
-        rows.append({"engine": engine, "vertex_angle_deg": alpha, "condition": "no_suction",
-                     "friction_state": state, "max_squeeze_n": 5.5 if alpha <= 10 else 1.0,
-                     "outcome": "held" if alpha <= 10 else "ejected_initial"})  # fmt: skip
+        rows.append(
+            {
+                "engine": engine,
+                "vertex_angle_deg": alpha,
+                "condition": "no_suction",
+                "friction_state": state,
+                "max_squeeze_n": 5.5 if alpha <= 10 else 1.0,
+                "outcome": "held" if alpha <= 10 else "ejected_initial",
+            }
+        )
         limit = float(pinch_squeeze_limit(math.radians(alpha), mu, 1.2))
         held = alpha <= 16
-        rows.append({"engine": engine, "vertex_angle_deg": alpha, "condition": "suction",
-                     "friction_state": state,
-                     "max_squeeze_n": 5.5 if held else limit + offset_n,
-                     "outcome": "held" if held else "ejected"})  # fmt: skip
+        rows.append(
+            {
+                "engine": engine,
+                "vertex_angle_deg": alpha,
+                "condition": "suction",
+                "friction_state": state,
+                "max_squeeze_n": 5.5 if held else min(limit + offset_n, 5.5),
+                "outcome": "held" if held else "ejected",
+            }
+        )
     return rows
 
 
@@ -313,15 +356,25 @@ def test_pinch_map_critical_angle_from_the_grid():
     rows = []
     for alpha, mu in itertools.product(range(1, 90, 2), (0.2, 0.34, 1.0)):
         a = math.radians(alpha)
-        rows.append({"engine": "analytic", "vertex_angle_deg": float(alpha), "mu": mu,
-                     "pullout_no_suction_n": float(pinch_max_pullout(a, mu, 0.0, 5.5)),
-                     "pullout_suction_n": float(pinch_max_pullout(a, mu, 1.2, 5.5)),
-                     "outcome": "analytic"})  # fmt: skip
+        rows.append(
+            {
+                "engine": "analytic",
+                "vertex_angle_deg": float(alpha),
+                "mu": mu,
+                "pullout_no_suction_n": float(pinch_max_pullout(a, mu, 0.0, 5.5)),
+                "pullout_suction_n": float(pinch_max_pullout(a, mu, 1.2, 5.5)),
+                "outcome": "analytic",
+            }
+        )
     df = pd.DataFrame(rows)
-    conditions = [("critical_angle_deg", {"mu": 0.34, "state": "static"}),
-                  ("critical_angle_deg", {"mu": 0.5}),
-                  ("min_pullout_with_suction_outside_slippery_corner_n",
-                   {"corner_mu_below": 0.1, "corner_alpha_below_deg": 10.0})]  # fmt: skip
+    conditions = [
+        ("critical_angle_deg", {"mu": 0.34, "state": "static"}),
+        ("critical_angle_deg", {"mu": 0.5}),
+        (
+            "min_pullout_with_suction_outside_slippery_corner_n",
+            {"corner_mu_below": 0.1, "corner_alpha_below_deg": 10.0},
+        ),
+    ]
     m = experiment_metrics("pinch_map", df, {}, conditions)["analytic"]
     key = metric_key("critical_angle_deg", {"mu": 0.34, "state": "static"})
     assert m[key] == pytest.approx(math.degrees(math.atan(0.34)), abs=0.05)
@@ -337,9 +390,14 @@ def test_pinch_map_critical_angle_from_the_grid():
 def test_suction_curve_model_and_engine_error():
     gaps = np.linspace(0.0, 0.01, 5)
     df = pd.DataFrame(
-        {"engine": "mujoco", "gap_m": gaps, "model_force_n": np.linspace(1.2, 0.0, 5),
-         "applied_force_n": np.linspace(1.2, 0.0, 5) + [0, 0, 0.012, 0, 0], "outcome": "ok"}
-    )  # fmt: skip
+        {
+            "engine": "mujoco",
+            "gap_m": gaps,
+            "model_force_n": np.linspace(1.2, 0.0, 5),
+            "applied_force_n": np.linspace(1.2, 0.0, 5) + [0, 0, 0.012, 0, 0],
+            "outcome": "ok",
+        }
+    )
     m = experiment_metrics("suction_force_curve", df, {})["mujoco"]
     assert m["blocked_force_n"] == pytest.approx(1.2)
     assert m["max_flow_lpm"] == pytest.approx(2.6)
