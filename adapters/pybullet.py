@@ -50,13 +50,34 @@ Defaults (`DEFAULT_SOLVER`; the time step always comes from the scene):
 from __future__ import annotations
 
 import math
+import os
+import sys
 from functools import partial
 from typing import Any, ClassVar
 
 import numpy as np
-import pybullet
 
 from harness.scene import BodySpec, BodyState, Capabilities, Contact, Primitive, Scene
+
+
+def _import_pybullet():
+    """Import pybullet without its "pybullet build time: ..." line, which it writes to stderr
+    at import, once in every worker process of a sweep."""
+    sys.stderr.flush()
+    saved = os.dup(2)
+    try:
+        with open(os.devnull, "w") as devnull:
+            os.dup2(devnull.fileno(), 2)
+            import pybullet as module
+    finally:
+        os.dup2(saved, 2)
+        os.close(saved)
+    return module
+
+
+pybullet = _import_pybullet()
+
+
 
 _HAND = "hand"
 _MAX_SPEED_MS = 100.0

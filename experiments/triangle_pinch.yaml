@@ -28,5 +28,5 @@ profiles:
       vertex_angle_deg: [8, 12, 16, 20, 30, 50, 70]
   ci:
     sweep:
-      vertex_angle_deg: [8, 25, 60]
+      vertex_angle_deg: [8, 10, 12, 14, 16, 20, 30]
       friction_states: [dynamic]

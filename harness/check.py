@@ -66,6 +66,7 @@ __all__ = [
     "format_table",
     "load_baseline",
     "load_run",
+    "main",
     "resolve_params",
     "run_check",
     "write_baseline",
@@ -82,6 +83,7 @@ DEFAULT_TOLERANCE_REL = 0.01
 """Default relative tolerance of a baseline: 1 % of the accepted value."""
 DEFAULT_TOLERANCE_ABS = 1e-9
 """Default absolute floor of a baseline tolerance, for metrics whose accepted value is 0."""
+_GRID_KEYS = frozenset({"grid_step_m", "grid_step_y_m", "mirror_x"})
 
 
 class RunDirError(ValueError):
@@ -166,10 +168,12 @@ def resolve_params(
 ) -> tuple[dict[str, Any], str]:
     """What the metrics of one experiment need beyond its table, and where it came from.
 
-    The experiment's YAML (``experiments/<name>.yaml`` at ``profile``) gives the grid step,
-    mirroring, pump, orifice, object and engines (`harness.experiments.experiment_params`
-    plus those); ``params`` recorded in the experiment's ``run.json`` (top level or under
-    ``metadata``) override it.
+    The experiment as the run recorded it (``metadata.experiment`` of its ``run.json``), else
+    its YAML (``experiments/<name>.yaml`` at ``profile``), gives the grid step, mirroring,
+    pump, orifice, object and engines (`harness.experiments.experiment_params` plus those);
+    ``params`` recorded in the experiment's ``run.json`` (top level or under ``metadata``)
+    override it; the grid (``grid_step_m``, ``grid_step_y_m``, ``mirror_x``)
+    is taken whole from ``params`` when it names any of them, never mixed with the YAML's.
 
     Args:
         name: The experiment.
@@ -182,7 +186,17 @@ def resolve_params(
     params: dict[str, Any] = {}
     sources: list[str] = []
     path = EXPERIMENTS_DIR / f"{name}.yaml"
-    if path.is_file():
+    meta = info.get("metadata") if isinstance(info.get("metadata"), dict) else {}
+    spec = meta.get("experiment")
+    if isinstance(spec, dict):
+        try:
+            from harness.schema import Experiment
+
+            params.update(_params_from_experiment(Experiment.model_validate(spec)))
+            sources.append("run.json experiment")
+        except Exception:  # another schema version: fall back to the YAML on disk
+            spec = None
+    if not isinstance(spec, dict) and path.is_file():
         try:
             from harness.schema import load_experiment
 
@@ -193,6 +207,9 @@ def resolve_params(
             sources.append(f"experiments/{name}.yaml unreadable: {str(exc).splitlines()[0]}")
     explicit = _explicit_params(info)
     if explicit is not None:
+        if _GRID_KEYS & set(explicit):  # the grid is taken whole from one source, never mixed
+            for key in _GRID_KEYS:
+                params.pop(key, None)
         params.update(explicit)
         sources.append("run.json params")
     return params, "; ".join(sources)
@@ -943,3 +960,38 @@ def run_check(
     else:
         stdout.write(format_table(report))
     return report.exit_code
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """``python -m harness.check RUN_DIR [--json] [--ci-only] [--no-baseline] [--accept]``.
+
+    ``--accept`` writes the run's numbers as the baseline of its profile
+    (``results/baselines/<profile>.json``, or ``--baseline-file``) instead of checking.
+    """
+    import argparse
+
+    parser = argparse.ArgumentParser(
+        prog="python -m harness.check", description=__doc__.split("\n")[0]
+    )
+    parser.add_argument("run_dir")
+    parser.add_argument("--json", action="store_true", help='print {"claims": [...]}')
+    parser.add_argument("--ci-only", action="store_true", help="score only the ci claims")
+    parser.add_argument("--no-baseline", action="store_true", help="skip the baseline check")
+    parser.add_argument("--accept", action="store_true", help="write the run as the baseline")
+    parser.add_argument("--baseline-file", default=None, help="baseline to write (--accept)")
+    parser.add_argument("--tolerance-rel", type=float, default=DEFAULT_TOLERANCE_REL)
+    args = parser.parse_args(argv)
+    if args.accept:
+        try:
+            path = write_baseline(args.run_dir, args.baseline_file, args.tolerance_rel)
+        except (RunDirError, ValueError) as exc:
+            print(f"suctionbench: error: {exc}", file=sys.stderr)
+            return 2
+        print(f"wrote {path}")
+        return 0
+    baselines = None if args.no_baseline else DEFAULT_BASELINES_DIR
+    return run_check(args.run_dir, args.json, args.ci_only, baselines)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -63,6 +63,7 @@ __all__ = [
     "experiment_metrics",
     "gain_pct",
     "grid_steps_m",
+    "initial_limit_angle_deg",
     "limit_angle_deg",
     "measured_mu",
     "metric_key",
@@ -957,16 +958,30 @@ def suction_model_metrics(params: Mapping[str, Any]) -> Metrics:
 
 
 def _suction_curve_metrics(df: pd.DataFrame, params: Mapping[str, Any]) -> Metrics:
-    """suction_force_curve (Fig. 5, eqs. 2-6) metrics of one engine."""
+    """suction_force_curve (Fig. 5, eqs. 2-6) metrics of one engine.
+
+    ``engine_force_rel_error`` is the largest difference, over the gaps, between the force
+    the engine applied and the force the harness handed it, over F_max (Sec. IV-A: every
+    engine must apply the shared eq. 5 force). The reference is the harness's intended force
+    when the table has it (``rel_error`` x ``intended_force_n`` is the norm of the vector
+    difference, `harness.suction_curve`), else ``intended_force_n``, else ``model_force_n``
+    (eq. 5 for one orifice). A non-finite force gives NaN, which fails.
+    """
     out = suction_model_metrics(params)
     f_max = suction_inputs(params)["max_force_n"]
-    if {"applied_force_n", "model_force_n"} <= set(df.columns) and len(df) and f_max > 0.0:
-        applied = df["applied_force_n"].to_numpy(dtype=float)
-        model = df["model_force_n"].to_numpy(dtype=float)
-        if np.all(np.isfinite(applied)) and np.all(np.isfinite(model)):
-            out["engine_force_rel_error"] = float(np.max(np.abs(applied - model)) / f_max)
-        else:
-            out["engine_force_rel_error"] = math.nan
+    if "applied_force_n" not in df.columns or not len(df) or f_max <= 0.0:
+        return out
+    applied = df["applied_force_n"].to_numpy(dtype=float)
+    if {"rel_error", "intended_force_n"} <= set(df.columns):
+        diff = df["rel_error"].to_numpy(dtype=float) * df["intended_force_n"].to_numpy(dtype=float)
+    elif "intended_force_n" in df.columns:
+        diff = applied - df["intended_force_n"].to_numpy(dtype=float)
+    elif "model_force_n" in df.columns:
+        diff = applied - df["model_force_n"].to_numpy(dtype=float)
+    else:
+        return out
+    finite = np.all(np.isfinite(diff)) and np.all(np.isfinite(applied))
+    out["engine_force_rel_error"] = float(np.max(np.abs(diff)) / f_max) if finite else math.nan
     return out
 
 
@@ -1061,15 +1076,32 @@ def limit_angle_deg(df: pd.DataFrame) -> float | None:
     return max(angles) if angles else None
 
 
+def initial_limit_angle_deg(df: pd.DataFrame) -> float | None:
+    """The largest vertex angle not ejected by the initial ≈1 N squeeze (Fig. 15 inset, step 2).
+
+    Args:
+        df: Pinch trials of one engine and condition.
+
+    Returns:
+        The largest α [deg] whose trial ended ``held`` or ``ejected`` (later, during the
+        ramp), or None.
+    """
+    kept = df[df["outcome"].isin(["held", "ejected"])]
+    angles = _finite(kept["vertex_angle_deg"])
+    return max(angles) if angles else None
+
+
 def squeeze_limit_rmse_n(
     df: pd.DataFrame, mu: float, suction_force_n: float
 ) -> tuple[float | None, float | None]:
     """RMS of the squeeze at ejection minus the eq. (7) limit, and the conservative fraction.
 
     Over the vertex angles above ``α_c = atan(mu)`` (where the limit
-    ``F_s sin α / (sin α - μ cos α)`` of Fig. 15 is finite): the RMS uses the trials that
-    were ejected (``ejected`` or ``ejected_initial``, squeeze = ``max_squeeze_n``); the fraction
-    counts a held trial as at or above the prediction (it was never ejected).
+    ``F_s sin α / (sin α - μ cos α)`` of Fig. 15, the F_sc = 0 case, is finite): the RMS uses
+    the trials that were ejected (``ejected``, or ``ejected_initial`` with the squeeze the
+    trial recorded for it, 0 N in `harness.pinch_trial`: far below the limit, as it should
+    count), squeeze = ``max_squeeze_n``; the fraction counts a held trial as at or above the
+    prediction (it was never ejected).
 
     Args:
         df: Pinch trials with suction of one engine.
@@ -1098,7 +1130,15 @@ def squeeze_limit_rmse_n(
 
 
 def _pinch_metrics(df: pd.DataFrame, params: Mapping[str, Any]) -> Metrics:
-    """triangle_pinch (Sec. V-B, Figs. 13, 15) metrics of one engine."""
+    """triangle_pinch (Sec. V-B, Figs. 13, 15) metrics of one engine.
+
+    The limit angles of the claims are those held at full squeeze (`limit_angle_deg`, as
+    `harness.claims.METRICS` defines them); ``initial_limit_angle_*_deg`` (extra) are the
+    largest angles that survived the initial ≈1 N squeeze (`initial_limit_angle_deg`).
+
+    The predictions use Table I's μ of ``params["material"]`` (default acrylic) under suction
+    and F_s = the trials' ``suction_force_n`` (else ``params["max_force_n"]``, else 1.2 N).
+    """
     out: Metrics = {}
     _put(out, "max_pinch_force_n", _peak(df, "max_squeeze_n"))
     data = pinch_dataset(df, params)
@@ -1110,9 +1150,16 @@ def _pinch_metrics(df: pd.DataFrame, params: Mapping[str, Any]) -> Metrics:
     _put(out, "limit_angle_suction_deg", lim_s)
     if lim_0 is not None and lim_s is not None:
         _put(out, "limit_angle_increase_deg", lim_s - lim_0)
+    if not no_suction.empty:
+        _put(out, "initial_limit_angle_no_suction_deg", initial_limit_angle_deg(no_suction))
+    if not suction.empty:
+        _put(out, "initial_limit_angle_suction_deg", initial_limit_angle_deg(suction))
     if not suction.empty:
         material = str(params.get("material", "acrylic"))
         f_s = float(params.get("max_force_n", Pump().max_force_n))
+        if "suction_force_n" in suction.columns:  # the F_s each trial applied (pump scale)
+            applied = [f for f in _finite(suction["suction_force_n"]) if f > 0.0]
+            f_s = float(np.median(applied)) if applied else f_s
         for state in ("dynamic", "static"):
             mu = friction_coefficient(material, "suction", state)
             rmse, frac = squeeze_limit_rmse_n(suction, mu, f_s)

@@ -245,8 +245,7 @@ def _outcome_image(cells_df: pd.DataFrame, mirror: bool, step: tuple[float, floa
 
 def _draw_outcomes(ax, rows: pd.DataFrame, mirror: bool, step: tuple[float, float]) -> None:
     image, extent = _outcome_image(rows, mirror, step)
-    cmap = ListedColormap([c for _, c in _OUTCOME_COLORS])
-    cmap.set_bad("white")
+    cmap = ListedColormap([c for _, c in _OUTCOME_COLORS]).with_extremes(bad="white")
     ax.imshow(
         np.ma.masked_invalid(image),
         origin="lower",
@@ -275,7 +274,11 @@ def _fig07(run: RunData, report: CheckReport) -> tuple[Figure, str]:
     mirror = bool(params.get("mirror_x", False))
     engines = _engines_of(df)
     conditions = [c for c in ("no_hydro", "drag", "drag_suction") if c in set(df["condition"])]
-    fig = _new_figure(3.3 * max(len(conditions), 1) + 1.5, 2.9 * len(engines) + 1.0)
+    x_span = 2 * float(df["x_m"].abs().max()) if mirror else float(np.ptp(df["x_m"]))
+    aspect = (float(np.ptp(df["y_m"])) + step[1]) / max(x_span + step[0], 1e-9)
+    fig = _new_figure(
+        3.3 * max(len(conditions), 1) + 1.0, (3.0 * aspect + 0.9) * len(engines) + 1.1
+    )
     metrics = report.metrics.get("pvc_tube_grid", {})
     reach = 100 * max(float(df["x_m"].abs().max()), float(df["y_m"].max()), 1e-3) * 1.05
     for i, engine in enumerate(engines):
@@ -317,7 +320,7 @@ def _fig07(run: RunData, report: CheckReport) -> tuple[Figure, str]:
         f"(Sec. IV-A); {gains}",
         fontsize=9,
     )
-    fig.subplots_adjust(top=0.86, hspace=0.45)
+    fig.subplots_adjust(top=1.0 - 0.9 / fig.get_figheight(), hspace=0.6)
     return fig, ""
 
 
@@ -364,7 +367,7 @@ def _fig09(run: RunData, report: CheckReport) -> tuple[Figure, str]:
     ax.set_ylabel("grasp region area [cm²]")
     ax.set_title("Fig. 9: region area vs mass, 6 cm cylinder, ± suction", fontsize=10)
     if metrics:
-        ax.legend(fontsize=7, ncol=2)
+        ax.legend(fontsize=7, ncol=2, loc="lower left")
     ax.grid(alpha=0.3, which="both")
     return fig, note
 
@@ -519,6 +522,10 @@ def _fig15(run: RunData, report: CheckReport) -> tuple[Figure, str]:
     material = str(params.get("material", "acrylic"))
     f_s = float(params.get("max_force_n", 1.2))
     squeeze = float(params.get("max_squeeze_n", 5.5))
+    df = _table(run, "triangle_pinch")
+    if df is not None and "suction_force_n" in df.columns:  # the F_s the trials applied
+        applied = [f for f in pd.to_numeric(df["suction_force_n"], errors="coerce") if f > 0]
+        f_s = float(np.median(applied)) if applied else f_s
     fig = _new_figure(7.5, 5.0)
     ax = fig.add_subplot()
     alpha = np.linspace(0.5, 89.5, 400)
@@ -541,7 +548,6 @@ def _fig15(run: RunData, report: CheckReport) -> tuple[Figure, str]:
             label=f"no-suction limit α_c, {state} μ = {mu_w:g}",
         )
     ax.axhline(squeeze, color="0.5", lw=0.8, ls=":")
-    df = _table(run, "triangle_pinch")
     note = ""
     if df is None or "max_squeeze_n" not in df.columns:
         _not_run(ax, "engines: not run")
@@ -805,33 +811,51 @@ def _settings_by_engine(run: RunData) -> dict[str, list[dict[str, Any]]]:
     return out
 
 
+def _settings_text(s: Mapping[str, Any], *keys: tuple[str, str]) -> str:
+    """``label value`` for each recorded key, comma separated (missing keys left out)."""
+    return ", ".join(f"{label} {s[key]}" for key, label in keys if key in s)
+
+
 def _why(engine: str, s: Mapping[str, Any]) -> str:
-    g = s.get
+    """One sentence on how an engine's contact handling differs, from its recorded settings."""
     if engine == "mujoco":
+        solver = _settings_text(
+            s, ("solver", "solver"), ("iterations", "iterations"), ("integrator", "integrator")
+        )
+        soft = _settings_text(s, ("contact_solref", "solref"), ("contact_solimp", "solimp"))
+        cone = _settings_text(
+            s, ("cone", "cone"), ("impratio", "impratio"), ("noslip_iterations", "noslip")
+        )
         return (
-            f"MuJoCo: soft contacts from a convex optimisation (solver {g('solver', '?')}, "
-            f"{g('iterations', '?')} iterations, integrator {g('integrator', '?')}); "
-            f"contact softness solref {g('contact_solref', '?')} / solimp "
-            f"{g('contact_solimp', '?')}, so contacts penetrate slightly and static friction "
-            f"can creep; friction cone {g('cone', '?')} (impratio {g('impratio', '?')}, "
-            f"noslip iterations {g('noslip_iterations', '?')})."
+            f"MuJoCo: soft contacts from a convex optimisation ({solver or 'defaults'}); "
+            f"contacts are springs-dampers ({soft or 'default solref / solimp'}), so they "
+            f"penetrate slightly and static friction can creep; friction {cone or 'cone'}."
         )
     if engine == "pybullet":
-        cone = "circular cone" if g("enable_cone_friction") else "linearised pyramid"
+        cone = "circular cone" if s.get("enable_cone_friction") else "linearised pyramid"
+        solver = _settings_text(
+            s,
+            ("num_solver_iterations", "iterations"),
+            ("solver_residual_threshold", "residual"),
+            ("use_split_impulse", "split impulse"),
+        )
         return (
             f"PyBullet: rigid contacts solved by Bullet's sequential-impulse (projected "
-            f"Gauss-Seidel) LCP, {g('num_solver_iterations', '?')} iterations to residual "
-            f"{g('solver_residual_threshold', '?')}; friction {cone}; penetration corrected "
-            f"by ERP (split impulse {g('use_split_impulse', '?')})."
+            f"Gauss-Seidel) LCP ({solver or 'defaults'}); friction {cone}; penetration "
+            f"corrected by ERP."
         )
     if engine == "dart":
-        cone = "circular cone (NSGS)" if g("lcp_solver") == "nsgs" else "pyramid (boxed LCP)"
+        cone = "circular cone (NSGS)" if s.get("lcp_solver") == "nsgs" else "pyramid (boxed LCP)"
+        solver = _settings_text(
+            s,
+            ("lcp_solver", "LCP solver"),
+            ("collision_detector", "collision detector"),
+            ("split_impulse", "split impulse"),
+        )
         return (
-            f"DART: rigid contacts as a boxed LCP (solver {g('lcp_solver', '?')}, collision "
-            f"detector {g('collision_detector', '?')}); friction {cone}, so the breakaway "
-            f"force depends on the push direction relative to the friction basis; "
-            f"penetration corrected by velocity bias (split impulse "
-            f"{g('split_impulse', '?')})."
+            f"DART: rigid contacts as a boxed LCP ({solver or 'defaults'}); friction {cone}, "
+            f"so with a pyramid the breakaway force depends on the push direction; "
+            f"penetration corrected by velocity bias."
         )
     return f"{engine}: settings {dict(s)}."
 
@@ -840,7 +864,7 @@ def _disagreement_section(run: RunData, report: CheckReport) -> list[str]:
     out = ["## Where the engines disagree", ""]
     out.append(
         "The paper reports one simulator (SimGrasp on Klamp't); this section measures what "
-        "it cannot: how far three engines given the same hand, forces and protocol are "
+        "it cannot: how far engines given the same hand, forces and protocol are "
         "apart. IoU is the intersection over union of two engines' grasp regions "
         "(mirrored); spread is max − min over engines, CV the coefficient of variation "
         "(std / |mean|)."
@@ -879,7 +903,7 @@ def _disagreement_section(run: RunData, report: CheckReport) -> list[str]:
                         metric,
                         *[_fmt(s["by_engine"].get(e)) for e in engines],
                         _fmt(s["spread"]),
-                        _fmt(s["cv"], 3),
+                        _fmt(s["cv"], 3) if math.isfinite(s["cv"]) else "–",
                     )
                     for metric, s in d["spread"].items()
                 ],
@@ -1020,7 +1044,7 @@ def write_report(
     lines.append(
         f'Stuart et al., "{published.paper.title}", {published.paper.venue} '
         f"{published.paper.year} (doi {published.paper.doi}), replayed in "
-        f"{', '.join(sorted(versions)) or 'no engine'}."
+        f"{', '.join(sorted(e for e in versions if e != 'analytic')) or 'no engine'}."
     )
     lines.append("")
     lines.append(f"- run directory: `{run.path}` ({run.kind} run)")

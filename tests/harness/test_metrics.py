@@ -345,6 +345,8 @@ def test_triangle_pinch_limit_angles_and_rmse():
     assert m["limit_angle_no_suction_deg"] == 8.0
     assert m["limit_angle_suction_deg"] == 16.0
     assert m["limit_angle_increase_deg"] == 8.0
+    assert m["initial_limit_angle_no_suction_deg"] == 8.0  # ejected_initial above 10 deg
+    assert m["initial_limit_angle_suction_deg"] == 50.0  # only ejected during the ramp
     assert m["squeeze_limit_rmse_dynamic_n"] == pytest.approx(0.1)  # the dynamic-mu trials
     assert m["frac_limits_at_or_above_dynamic_prediction"] == 1.0
     assert m["max_pinch_force_n"] == 5.5
@@ -406,6 +408,11 @@ def test_suction_curve_model_and_engine_error():
     assert m["force_at_transition_n"] == pytest.approx(0.4)
     assert m["tangent_slope_rel_error"] < 1e-9
     assert m["engine_force_rel_error"] == pytest.approx(0.01)
+    # With the harness's intended force recorded, the engine is held to that (vector) force.
+    df["intended_force_n"] = df["applied_force_n"] + 0.0012
+    df["rel_error"] = 0.0012 / df["intended_force_n"].where(df["intended_force_n"] > 0, 1.0)
+    m = experiment_metrics("suction_force_curve", df, {})["mujoco"]
+    assert m["engine_force_rel_error"] == pytest.approx(0.001)
 
 
 def test_empty_or_unknown_tables_give_nothing():
