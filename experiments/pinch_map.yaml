@@ -10,7 +10,7 @@ conditions: [no_suction, suction]
 timing: {max_squeeze_n: 5.5}
 sweep:
   vertex_angle_deg: [1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31, 33, 35, 37, 39, 41, 43, 45, 47, 49, 51, 53, 55, 57, 59, 61, 63, 65, 67, 69, 71, 73, 75, 77, 79, 81, 83, 85, 87, 89]
-  mu: [0.05, 0.1, 0.2, 0.3, 0.34, 0.4, 0.5, 0.6, 0.76, 0.8, 0.9, 1.0, 1.16, 1.2]
+  mu: [0.05, 0.1, 0.2, 0.23, 0.3, 0.34, 0.4, 0.5, 0.58, 0.6, 0.76, 0.8, 0.9, 1.0, 1.16, 1.2]
 claims:
   - pinch_map.critical_angle_deg.acrylic.water.static
   - pinch_map.critical_angle_deg.acrylic.water.dynamic

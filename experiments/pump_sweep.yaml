@@ -26,7 +26,7 @@ profiles:
   quick:
     sweep:
       grid: {x_m: {start: 0.0, stop: 0.12, step: 0.04}, y_m: {start: 0.0, stop: 0.08, step: 0.04}}
-      mass_kg: [0.5, 2.0]
+      mass_kg: [0.1, 1.0, 10.0]
       pump_scale: [1.0, 5.0]
   ci:
     sweep:

@@ -25,8 +25,8 @@ tags: [paper, pinch]
 profiles:
   quick:
     sweep:
-      vertex_angle_deg: [8, 12, 16, 20, 30, 50, 70]
+      vertex_angle_deg: [6, 9, 10, 11, 12, 14, 16, 18, 20, 25, 30, 50, 70]
   ci:
     sweep:
-      vertex_angle_deg: [8, 10, 12, 14, 16, 20, 30]
+      vertex_angle_deg: [8, 10, 11, 12, 14, 16, 18, 20, 30]
       friction_states: [dynamic]

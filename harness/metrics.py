@@ -563,7 +563,7 @@ def engine_spread(values_by_engine: Mapping[str, float | None]) -> dict[str, Any
         out["cv"] = math.nan
         return out
     v = np.array(list(kept.values()))
-    mean, std = float(v.mean()), float(v.std())
+    mean, std = float(v.mean()), float(v.std()) if v.max() > v.min() else 0.0
     out.update(min=float(v.min()), max=float(v.max()), spread=float(v.max() - v.min()))
     out.update(mean=mean, std=std, cv=std / abs(mean) if mean != 0.0 else math.nan)
     return out
@@ -629,10 +629,15 @@ def _at(series: Series, x: float) -> float | None:
 
 
 def _closing_time_s(df: pd.DataFrame) -> float | None:
-    """Median tendon closing time of the trials where the hand closed empty (``missed``)."""
+    """Median tendon closing time of the trials where the hand closed empty (Sec. IV-A).
+
+    Those are the trials that ended without the object in the hand (``missed`` or
+    ``pushed_away``): no object stopped the tendons, so `harness.trial`'s closing time (every
+    tendon at 95 % of its final excursion) is the empty hand's.
+    """
     if "closing_time_s" not in df.columns:
         return None
-    empty = _finite(df.loc[df["outcome"] == "missed", "closing_time_s"])
+    empty = _finite(df.loc[df["outcome"].isin(["missed", "pushed_away"]), "closing_time_s"])
     return float(np.median(empty)) if empty else None
 
 
@@ -823,7 +828,9 @@ def _pump_sweep_metrics(df: pd.DataFrame, params: Mapping[str, Any]) -> Metrics:
     """pump_sweep (Sec. IV-C, Fig. 10) metrics of one engine.
 
     Masses whose drag-only region is empty have an infinite gain at every scale; they are
-    left out of the mass average and of the sensitivity fit.
+    left out of the mass average and of the sensitivity fit. The sensitivity of a mass is the
+    least-squares slope of its gain over the pump scales; ``sensitivity_vs_mass_linear_r2``
+    and ``most_sensitive_mass_kg`` need three masses or more.
     """
     steps, mirror = _acq_setup(df, params)
     table = pump_gain_table(df, steps, mirror)
@@ -848,7 +855,7 @@ def _pump_sweep_metrics(df: pd.DataFrame, params: Mapping[str, Any]) -> Metrics:
         if slope is not None:
             sensitivity.append((mass, slope))
     _put(out, "sensitivity_pct_per_scale_vs_mass", sensitivity)
-    if sensitivity:
+    if len(sensitivity) >= 3:  # a line through two points, or a maximum of one, says nothing
         _put(out, "sensitivity_vs_mass_linear_r2", _r2_line(*zip(*sensitivity, strict=True)))
         best = max(sensitivity, key=lambda p: p[1])
         _put(out, "most_sensitive_mass_kg", best[0])

@@ -459,7 +459,8 @@ def _fig11(run: RunData, report: CheckReport) -> tuple[Figure, str]:
                         levels=[0.5],
                         colors=[color],
                         linestyles=[ls],
-                        linewidths=1.4,
+                        linewidths=3.0 if abs(tilt) < 1e-9 else 1.3,  # aligned shows beneath
+                        alpha=0.55 if abs(tilt) < 1e-9 else 1.0,
                     )
             if abs(tilt) >= 1e-9:
                 cells = two_finger_cells(slice_rows(rows_e, tilt_deg=tilt))

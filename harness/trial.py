@@ -126,6 +126,7 @@ class TrialResult:
     engine_version: str
     solver_settings: dict[str, Any]
     closing_time_s: float = math.nan
+    peak_fingertip_speed_ms: float = 0.0
     max_tension_n: float = math.nan
     message: str = ""
 
@@ -273,6 +274,7 @@ def run_acquisition(trial: AcquisitionTrial, recorder=None) -> TrialResult:
     touching: dict[str, set[str]] = {}
     palm = False
     excursions: list[tuple[float, np.ndarray]] = []
+    last_tips, last_tip_step, peak_tip_speed = None, 0, 0.0
     diverged = False
     message = ""
     step = 0
@@ -289,6 +291,11 @@ def run_acquisition(trial: AcquisitionTrial, recorder=None) -> TrialResult:
                     message = f"diverged at t = {t:.3f} s"
                     break
                 excursions.append((t, tendon.routing @ (q - hooks.q_open)))
+                tips = adapter.frame_poses()[0]
+                if last_tips is not None:
+                    speed = float(np.sqrt(((tips - last_tips) ** 2).sum(axis=1).max()))
+                    peak_tip_speed = max(peak_tip_speed, speed / ((step - last_tip_step) * dt))
+                last_tips, last_tip_step = tips.copy(), step
                 contacts = _object_contacts(adapter.contacts())
                 if contacts:
                     ever_touched = ever_touched or any(_finger_of(c) for c in contacts)
@@ -322,6 +329,7 @@ def run_acquisition(trial: AcquisitionTrial, recorder=None) -> TrialResult:
         engine_version=adapter.engine_version(),
         solver_settings=adapter.solver_settings(),
         closing_time_s=_closing_time(excursions),
+        peak_fingertip_speed_ms=peak_tip_speed,
         max_tension_n=tendon.max_tension_n,
         message=message,
     )

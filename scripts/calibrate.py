@@ -8,7 +8,8 @@ the MEAN over the three engines — one parameter set for every engine, never on
 That single claim (`pvc_tube_grid.suction_gain_pct`) is marked `calibrated: true` in
 `results/published/stuart2019.yaml`; every other claim is held-out validation.
 
-    .venv/bin/python scripts/calibrate.py [--profile quick] [--scales 0.5,1,2] [--workers N]
+    .venv/bin/python scripts/calibrate.py [--profile quick] [--grid-step-m 0.02]
+        [--scales 0.5,1,2] [--workers N] [--out DIR]
 
 It prints one line per scale and the preload values to write into mechanics.yaml.
 """
@@ -31,14 +32,27 @@ from harness.schema import load_experiment  # noqa: E402
 TARGET_GAIN_PCT = 34.0
 
 
-def evaluate(scale: float, profile: str, workers: int | None, out_root: Path) -> dict:
+def evaluate(
+    scale: float, profile: str, workers: int | None, out_root: Path, grid_step_m: float | None
+) -> dict:
     """Suction gain and drag-only area per engine with the preloads scaled by `scale`."""
     base = HandMechanics.load()
     preload = [round(p * scale, 6) for p in base.preload_nm]
     experiment = load_experiment(EXPERIMENTS_DIR / "pvc_tube_grid.yaml", profile)
-    experiment = experiment.model_copy(
-        update={"hand": experiment.hand.model_copy(update={"mechanics": {"preload_nm": preload}})}
-    )
+    update = {"hand": experiment.hand.model_copy(update={"mechanics": {"preload_nm": preload}})}
+    if grid_step_m is not None:
+        grid = experiment.sweep.grid
+        update["sweep"] = experiment.sweep.model_copy(
+            update={
+                "grid": grid.model_copy(
+                    update={
+                        "x_m": grid.x_m.model_copy(update={"step": grid_step_m}),
+                        "y_m": grid.y_m.model_copy(update={"step": grid_step_m}),
+                    }
+                )
+            }
+        )
+    experiment = experiment.model_copy(update=update)
     table = run_experiment(experiment, out_root / f"scale_{scale:g}", workers=workers,
                            profile=profile)
     grid = experiment.sweep.grid
@@ -58,12 +72,14 @@ def main() -> int:
     parser.add_argument("--profile", default="quick", choices=("ci", "quick", "paper"))
     parser.add_argument("--scales", default="0.5,1,2")
     parser.add_argument("--workers", type=int, default=None)
+    parser.add_argument("--grid-step-m", type=float, default=None,
+                        help="override the profile's grid step (e.g. 0.02)")
     parser.add_argument("--out", default=None, help="keep the runs here (default: a temp dir)")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
         out_root = Path(args.out) if args.out else Path(tmp)
         results = [
-            evaluate(float(s), args.profile, args.workers, out_root)
+            evaluate(float(s), args.profile, args.workers, out_root, args.grid_step_m)
             for s in args.scales.split(",")
         ]
     for r in results:

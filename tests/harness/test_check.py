@@ -28,7 +28,7 @@ def pvc_table(engine="mujoco", suction_rows=4, version="1.0", n=6, no_hydro_rows
     """A pvc_tube_grid table: no_hydro 2 x 3 block, drag 3 x 3, drag+suction 3 x `suction_rows`.
 
     Mirrored areas: 9, 15 and 5 x suction_rows cells; gain 100 (5 r - 15) / 15 %. The far
-    corner cell is an empty-hand closing (missed) that takes 1.0 s.
+    corner cell is a miss; the hand closes empty (missed, pushed away) in 1.0 s.
     """
     blocks = {"no_hydro": (2, no_hydro_rows), "drag": (3, 3), "drag_suction": (3, suction_rows)}
     rows = []
@@ -49,7 +49,7 @@ def pvc_table(engine="mujoco", suction_rows=4, version="1.0", n=6, no_hydro_rows
                     "pump_scale": 1.0,
                     "success": ok,
                     "outcome": outcome,
-                    "closing_time_s": 1.0 if outcome == "missed" else 0.8,
+                    "closing_time_s": 0.7 if ok else 1.0,
                     "peak_drag_n": 0.01,
                     "engine_version": version,
                     "solver_settings_json": json.dumps({"solver": "x"}),

@@ -58,7 +58,7 @@ def grid(
                 "success": ok,
                 "outcome": outcome,
                 "peak_drag_n": 0.01,
-                "closing_time_s": 1.0 if outcome == "missed" else 0.9,
+                "closing_time_s": 0.6 if ok else 0.95,
                 "engine_version": f"{engine} 1.0",
                 "solver_settings_json": "{}",
                 "trial_key": f"{engine}-{condition}-{mass}-{tilt}-{scale}-{i}-{j}",
@@ -130,7 +130,7 @@ def test_pvc_metrics_known_gains_and_rays():
     reach_30 = 0.02 * math.cos(math.radians(30)) + 0.01 * math.sin(math.radians(30))
     assert m["ray_reach_drag_30deg_m"] == pytest.approx(reach_30)
     assert m["ray_reach_drag_suction_30deg_m"] == pytest.approx(reach_30)
-    assert "closing_time_s" not in m  # no empty-hand (missed) trial in the table
+    assert m["closing_time_s"] == 0.95  # the hand closed empty where the tube was pushed away
     assert "max_fingertip_speed_ms" not in m  # no such column: not computed, not invented
 
 
