@@ -17,7 +17,12 @@ tendon:
 
 springs:
   preload_nm: [0.010, 0.015, 0.020]
-  preload_source: "Sec. II-A: 'Elastic bands are stretched in order to create preload at each joint, with the base joint having the smallest preload'; magnitudes ASSUMED (CALIBRATION CANDIDATE: fitted on the PVC-tube grid only, see results/published/stuart2019.yaml)"
+  preload_source: >-
+    Sec. II-A: 'Elastic bands are stretched in order to create preload at each joint, with the
+    base joint having the smallest preload'. Magnitudes ASSUMED, then CALIBRATED (one common
+    scale for all engines, on one claim: pvc_tube_grid.suction_gain_pct, 34 %) with
+    `scripts/calibrate.py --profile paper --grid-step-m 0.02 --scales 0.5,1,2` on 2026-12-12:
+    mean suction gain over the three engines 19.6 % (x0.5), 23.9 % (x1), 19.2 % (x2); x1 kept.
   stiffness_nm_per_rad: [0.015, 0.015, 0.015]
   stiffness_source: "ASSUMED: stiffness at the open pose, small next to the preload so the fingers are 'easy to close'"
   stiffness_drop_at_full_curl: 0.5

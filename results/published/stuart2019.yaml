@@ -155,12 +155,14 @@ claims:
       contact model and joint stiffnesses are estimated. The paper's 34 % is one simulated
       number with no reported spread.
     required: true
-    ci: true
+    ci: false
     calibrated: true
     note: >-
-      Calibration target. The hand model's free parameters (spring preload, joint stiffness
-      scale, tendon closing speed) are fitted on the PVC tube grid, so this claim is
-      calibration, not agreement. All other claims are held-out validation.
+      Calibration target. The hand model's one fitted parameter, a common scale on the three
+      spring preloads (hand_description/mechanics.yaml), was chosen on this claim with
+      scripts/calibrate.py, the same value for every engine; so this claim is calibration,
+      not agreement. All other claims are held-out validation.
+      Not scored in CI: the CI profile's 4 cm grid cannot resolve a change of a few cells at the region's edge; scored at the quick and paper profiles.
 
   - id: pvc_tube_grid.drag_gain_pct
     experiment: pvc_tube_grid
@@ -382,8 +384,10 @@ claims:
       "Substantial" is read as at least 10 % gain. It is applied to masses below 1 kg
       rather than below 2 kg, because the gain must fade to "not notable" at 2 kg.
     required: true
-    ci: true
+    ci: false
     calibrated: false
+    note: >-
+      Not scored in CI: the CI profile's 4 cm grid cannot resolve a change of a few cells at the region's edge; scored at the quick and paper profiles.
 
   - id: mass_sweep.area_ratio_50g_to_100g
     experiment: mass_sweep
@@ -447,11 +451,12 @@ claims:
     direction: increasing
     unit: '%'
     required: true
-    ci: true
+    ci: false
     calibrated: false
     note: >-
       The simulated value is the smallest successive step of the mass-averaged gain as the
       pump scale grows.
+      Not scored in CI: the CI profile's 4 cm grid cannot resolve a change of a few cells at the region's edge; scored at the quick and paper profiles.
 
   - id: pump_sweep.nonlinear_in_mass
     experiment: pump_sweep
@@ -513,8 +518,10 @@ claims:
     direction: positive
     unit: '%'
     required: true
-    ci: true
+    ci: false
     calibrated: false
+    note: >-
+      Not scored in CI: the CI profile's 4 cm grid cannot resolve a change of a few cells at the region's edge; scored at the quick and paper profiles.
 
   - id: tilt_5deg.suction_gain_pct_tilted
     experiment: tilt_5deg
@@ -591,11 +598,12 @@ claims:
       One degree, the vertex-angle step of the paper-profile sweep. A coarser sweep needs a
       wider band.
     required: true
-    ci: false
+    ci: true
     calibrated: false
     note: >-
       Bounds are atan(0.20) = 11.31° and atan(0.34) = 18.78°: the Table I dynamic and static
       μ for acrylic in water, assuming the triangles are acrylic.
+      Scored in CI: the CI profile's pinch angles resolve it to 1-2 deg.
 
   - id: triangle_pinch.limit_angle_higher_with_suction
     experiment: triangle_pinch
