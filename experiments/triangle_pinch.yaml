@@ -10,6 +10,14 @@ engines: [mujoco, pybullet, dart]
 object: {shape: prism, side_length_m: 0.06, length_m: 0.03, mass_kg: 0.03, buoyancy: neutral, material: acrylic}
 conditions: [no_suction, suction]
 timing: {timestep_s: 0.001, normal_force_n: 1.0, ramp_rate_ns: 2.0, max_squeeze_n: 5.5}
+# The pinch is a friction-cone test on a free body held by two contacts. DART's default
+# Dantzig solver (a pyramidal cone) holds only 0.8-0.9 of the set mu there: with mu = 0.20 it
+# ejects at 10.5 deg where atan(mu) = 11.3 deg, whereas its one-contact breakaway is exact.
+# NSGS gives the set mu (ejection at the eq. 7 limit within 0.02 N) at ~15x the step cost.
+# The report's disagreement section lists these settings; rerun with `solver: {}` to see
+# the Dantzig numbers.
+solver:
+  dart: {lcp_solver: nsgs}
 sweep:
   vertex_angle_deg: [4, 8, 10, 12, 14, 16, 18, 20, 25, 30, 40, 50, 60, 70, 80]
   friction_states: [static, dynamic]
