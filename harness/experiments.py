@@ -11,22 +11,16 @@ import itertools
 import math
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, get_args
 
+from harness.claims import Experiment as ClaimExperiment
 from harness.schema import Experiment
 
 REPO_ROOT = Path(__file__).resolve().parents[1]
 EXPERIMENTS_DIR = REPO_ROOT / "experiments"
-PAPER_EXPERIMENTS = (
-    "suction_force_curve",
-    "pvc_tube_grid",
-    "mass_sweep",
-    "pump_sweep",
-    "tilt_5deg",
-    "triangle_pinch",
-    "pinch_map",
-    "friction_table",
-)
+# Every experiment the published claims name, except the optional pull-off test (Fig. 12),
+# which needs surface porosity the rigid engines cannot represent.
+PAPER_EXPERIMENTS = tuple(name for name in get_args(ClaimExperiment) if name != "pulloff")
 
 
 @dataclass(frozen=True)

@@ -42,6 +42,7 @@ from typing import Any
 
 import numpy as np
 
+from harness.divergence import blew_up
 from harness.geometry import make_body
 from harness.physics import FRICTION_MATERIALS, FRICTION_MEDIA, Pump, friction_coefficient
 from harness.scene import PairFriction, Scene
@@ -54,7 +55,6 @@ PAD_MASS_KG = 0.007
 SLIP_SPEED_MS = 1e-3
 SLIP_DISPLACEMENT_M = 2e-4
 TRAVEL_LIMIT_M = 0.05
-_RUNAWAY_SPEED_MS = 20.0
 _PAD = "pad"
 _PLATE = "plate"
 
@@ -218,11 +218,7 @@ def run_friction(trial: FrictionTrial) -> FrictionResult:
             after = adapter.body_state(_PAD)
             p = np.asarray(after.position_m) - start
             v = np.asarray(after.linear_velocity_ms)
-            if (
-                adapter.diverged()
-                or not (np.all(np.isfinite(p)) and np.all(np.isfinite(v)))
-                or v @ v > _RUNAWAY_SPEED_MS**2
-            ):
+            if blew_up(adapter, after, start):
                 outcome, message = "diverged", f"diverged at t = {t + dt:.3f} s"
                 break
             times.append(t)

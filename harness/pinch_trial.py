@@ -72,6 +72,7 @@ from typing import Any
 
 import numpy as np
 
+from harness.divergence import blew_up
 from harness.geometry import make_body, prism_vertices_2d, quat_to_matrix
 from harness.physics import (
     FRICTION_MATERIALS,
@@ -100,7 +101,6 @@ PD_STIFFNESS_RATIO = 0.1
 EJECTION_DISPLACEMENT_M = 0.005
 RELEASE_SPEED_MS = 1e-3
 _CONTACT_SAMPLE_STEPS = 10
-_RUNAWAY_SPEED_MS = 20.0
 _PRISM = "prism"
 PADS = ("pad_left", "pad_right")
 
@@ -428,11 +428,7 @@ def run_pinch(trial: PinchTrial) -> PinchResult:
             after = adapter.body_state(_PRISM)
             p = np.asarray(after.position_m) - start
             v = np.asarray(after.linear_velocity_ms)
-            if (
-                adapter.diverged()
-                or not (np.all(np.isfinite(p)) and np.all(np.isfinite(v)))
-                or v @ v > _RUNAWAY_SPEED_MS**2
-            ):
+            if blew_up(adapter, after, start):
                 outcome, message = "diverged", f"diverged at t = {t + dt:.3f} s"
                 break
             squeezes.append(f_a)

@@ -27,6 +27,7 @@ from typing import Any
 
 import numpy as np
 
+from harness.divergence import blew_up
 from harness.geometry import make_body, quat_about_x, quat_to_matrix
 from harness.hand import HandMechanics, TendonHand
 from harness.hand_model import FINGERS, hand_spec
@@ -39,8 +40,6 @@ OUTCOMES = ("power_grasp", "two_finger_grasp", "pinch", "pushed_away", "missed",
 SUCCESS = frozenset({"power_grasp", "two_finger_grasp"})
 
 _REST_SPEED_MS = 0.05
-_RUNAWAY_SPEED_MS = 20.0
-_RUNAWAY_DISTANCE_M = 5.0
 _CONTACT_SAMPLE_STEPS = 10
 _FINAL_WINDOW_S = 0.1
 
@@ -286,7 +285,7 @@ def run_acquisition(trial: AcquisitionTrial, recorder=None) -> TrialResult:
                 recorder.record(t, adapter, state, water)
             adapter.step()
             if step % _CONTACT_SAMPLE_STEPS == 0 or step >= n_steps - final_window:
-                if adapter.diverged() or _runaway(state, start):
+                if blew_up(adapter, state, start):
                     diverged = True
                     message = f"diverged at t = {t:.3f} s"
                     break
@@ -347,14 +346,6 @@ def _closing_time(excursions: list[tuple[float, np.ndarray]]) -> float:
     reached = s >= 0.95 * final
     first = [times[np.argmax(reached[:, f])] for f in range(s.shape[1])]
     return float(max(first))
-
-
-def _runaway(state, start: np.ndarray) -> bool:
-    v = state.linear_velocity_ms
-    p = state.position_m
-    if not (np.all(np.isfinite(v)) and np.all(np.isfinite(p))):
-        return True
-    return bool(v @ v > _RUNAWAY_SPEED_MS**2 or np.sum((p - start) ** 2) > _RUNAWAY_DISTANCE_M**2)
 
 
 def _object_contacts(contacts) -> set[str]:
