@@ -30,7 +30,17 @@ STEPS = 1500
 REPEATS = 3
 
 
-def _harness_pass(trial):
+def _timed_harness_pass(trial) -> float:
+    adapter, hooks = prepare(trial)
+    t0 = time.perf_counter()
+    for step in range(STEPS):
+        hooks(step * trial.timestep_s)
+        adapter.step()
+    return (time.perf_counter() - t0) / STEPS * 1e6
+
+
+def _recording_pass(trial):
+    """The harness's inputs to the engine, step by step (untimed: recording costs)."""
     adapter, hooks = prepare(trial)
     inputs = []
     engine_apply_force = adapter.apply_force
@@ -41,13 +51,12 @@ def _harness_pass(trial):
         engine_apply_force(target, force_n, point_m, torque_nm)
 
     adapter.apply_force = recording_apply_force
-    t0 = time.perf_counter()
     for step in range(STEPS):
         hooks(step * trial.timestep_s)
         inputs.append((hooks.tendon._tau.copy(), forces[:]))
         forces.clear()
         adapter.step()
-    return (time.perf_counter() - t0) / STEPS * 1e6, inputs
+    return inputs
 
 
 def _bare_pass(trial, inputs):
@@ -64,10 +73,10 @@ def _bare_pass(trial, inputs):
 def measure(engine: str) -> dict:
     """Median over repeats of µs/step, harness and bare, in this process."""
     trial = AcquisitionTrial(engine=engine, condition="drag_suction", x_m=0.0, y_m=0.02)
+    inputs = _recording_pass(trial)
     harness, bare = [], []
     for _ in range(REPEATS):
-        us, inputs = _harness_pass(trial)
-        harness.append(us)
+        harness.append(_timed_harness_pass(trial))
         bare.append(_bare_pass(trial, inputs))
     h, b = statistics.median(harness), statistics.median(bare)
     return {"engine": engine, "bare_us_per_step": b, "harness_us_per_step": h, "ratio": h / b}

@@ -19,23 +19,13 @@ A the object's area projected normal to v. Angular drag is not modelled (the pap
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
 from harness.geometry import ClosestPoint
 from harness.physics import CYLINDER_DRAG_COEFFICIENT, WATER_DENSITY_KGM3, SuctionModel
 from harness.scene import BodySpec, BodyState
-
-
-def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Row-wise cross product of (N, 3) arrays (np.cross costs ~25 us on small inputs)."""
-    return np.stack(
-        [
-            a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1],
-            a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
-            a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0],
-        ],
-        axis=1,
-    )
 
 
 def projected_area_m2(body: BodySpec, direction_local: np.ndarray) -> float:
@@ -106,37 +96,38 @@ class WaterForces:
             frames: (positions (F, 3), rotations (F, 3, 3)) of the orifices, needed for suction.
         """
         com = state.position_m
+        name = self.body.name
         force = np.zeros(3)
-        torque = np.zeros(3)
         if self.drag:
             v = state.linear_velocity_ms
-            speed = float(np.sqrt(v @ v))
+            speed = math.sqrt(v @ v)
             if speed > 0.0:
                 area = projected_area_m2(self.body, (v / speed) @ rotation)
-                force -= self.half_rho_cd * area * speed * v
                 self.drag_n = self.half_rho_cd * area * speed * speed
+                force = v * (-self.half_rho_cd * area * speed)
+                adapter.apply_force(name, force, com)
             else:
                 self.drag_n = 0.0
         if self._law is not None and frames is not None:
             positions, rotations = frames
             rel = positions - com
             gap, closest_local = self.closest.query(rel @ rotation)
-            closest = closest_local @ rotation.T  # relative to the COM, world axes
-            to_object = closest - rel  # orifice -> closest surface point; its length is the gap
+            to_object = closest_local @ rotation.T - rel  # orifice -> closest surface point
             normals = rotations[:, :, 2]
             is_open = gap > 0.0
             magnitude = self._law(gap)
             magnitude[is_open & ((to_object * normals).sum(axis=1) <= 0.0)] = 0.0
+            # On the object, towards each orifice; |to_object| is the gap when open.
             pull = np.where(
                 is_open[:, None], to_object / np.where(is_open, gap, 1.0)[:, None], normals
             )
-            pull *= -magnitude[:, None]  # on the object, towards each orifice
+            pull *= -magnitude[:, None]
             self.suction_n = magnitude
             self.gap_m = gap
-            force += pull.sum(axis=0)
-            torque += _cross(closest, pull).sum(axis=0)
+            force = force + pull.sum(axis=0)
+            points = positions + to_object
+            links = self.distal_links
             for i in np.flatnonzero(magnitude):
-                adapter.apply_force(self.distal_links[i], -pull[i], positions[i])
+                adapter.apply_force(name, pull[i], points[i])
+                adapter.apply_force(links[i], -pull[i], positions[i])
         self.net_force_n = force
-        if self.drag or self.suction is not None:
-            adapter.apply_force(self.body.name, force, com, torque)
