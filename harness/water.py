@@ -86,6 +86,51 @@ class WaterForces:
         self.net_force_n = np.zeros(3)
         self._law = suction.law() if suction is not None else None
 
+    def _apply_suction(self, adapter, com, rotation, frames) -> np.ndarray:
+        """Eq. (5) at each orifice, applied to the object and the distal links; net force.
+
+        Plain float arithmetic over the few orifices: on 4-element arrays every numpy call
+        costs more than the arithmetic it does (see `bench/step_overhead.py`).
+        """
+        positions, rotations = frames
+        cx, cy, cz = com.tolist()
+        (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = rotation.tolist()
+        normals = rotations[:, :, 2].tolist()
+        law, query = self._law, self.closest.query_point
+        name, links = self.body.name, self.distal_links
+        suction_n, gap_m = self.suction_n, self.gap_m
+        fx = fy = fz = 0.0
+        for i, (px, py, pz) in enumerate(positions.tolist()):
+            dx, dy, dz = px - cx, py - cy, pz - cz
+            gap, qx, qy, qz = query(
+                r00 * dx + r10 * dy + r20 * dz,
+                r01 * dx + r11 * dy + r21 * dz,
+                r02 * dx + r12 * dy + r22 * dz,
+            )
+            # orifice -> closest surface point, world axes; its length is the gap when open
+            tx = r00 * qx + r01 * qy + r02 * qz - dx
+            ty = r10 * qx + r11 * qy + r12 * qz - dy
+            tz = r20 * qx + r21 * qy + r22 * qz - dz
+            nx, ny, nz = normals[i]
+            gap_m[i] = gap
+            if gap > 0.0:
+                if tx * nx + ty * ny + tz * nz <= 0.0:  # behind the pad: no suction
+                    suction_n[i] = 0.0
+                    continue
+                magnitude = law.scalar(gap)
+                scale = -magnitude / gap
+                ux, uy, uz = tx * scale, ty * scale, tz * scale
+            else:  # blocked: F_max along the pad normal, towards the pad
+                magnitude = law.max_force_n
+                ux, uy, uz = -magnitude * nx, -magnitude * ny, -magnitude * nz
+            suction_n[i] = magnitude
+            if magnitude == 0.0:
+                continue
+            fx, fy, fz = fx + ux, fy + uy, fz + uz
+            adapter.apply_force(name, np.array((ux, uy, uz)), np.array((px + tx, py + ty, pz + tz)))
+            adapter.apply_force(links[i], np.array((-ux, -uy, -uz)), positions[i])
+        return np.array((fx, fy, fz))
+
     def apply(self, adapter, state: BodyState, rotation: np.ndarray, frames=None) -> None:
         """Compute this step's forces from the object state and orifice frames, apply them.
 
@@ -109,25 +154,5 @@ class WaterForces:
             else:
                 self.drag_n = 0.0
         if self._law is not None and frames is not None:
-            positions, rotations = frames
-            rel = positions - com
-            gap, closest_local = self.closest.query(rel @ rotation)
-            to_object = closest_local @ rotation.T - rel  # orifice -> closest surface point
-            normals = rotations[:, :, 2]
-            is_open = gap > 0.0
-            magnitude = self._law(gap)
-            magnitude[is_open & ((to_object * normals).sum(axis=1) <= 0.0)] = 0.0
-            # On the object, towards each orifice; |to_object| is the gap when open.
-            pull = np.where(
-                is_open[:, None], to_object / np.where(is_open, gap, 1.0)[:, None], normals
-            )
-            pull *= -magnitude[:, None]
-            self.suction_n = magnitude
-            self.gap_m = gap
-            force = force + pull.sum(axis=0)
-            points = positions + to_object
-            links = self.distal_links
-            for i in np.flatnonzero(magnitude):
-                adapter.apply_force(name, pull[i], points[i])
-                adapter.apply_force(links[i], -pull[i], positions[i])
+            force = force + self._apply_suction(adapter, com, rotation, frames)
         self.net_force_n = force

@@ -387,3 +387,12 @@ class SuctionLaw:
         near = f_max * (1.0 - (2.0 / 3.0) * np.maximum(gap_m, 0.0) / delta_t)
         far = self.bernoulli_coefficient / np.maximum(gap_m, delta_t) ** 2
         return np.where(gap_m >= delta_t, far, near)
+
+    def scalar(self, gap_m: float) -> float:
+        """Suction force [N] at one gap [m], in plain floats (the per-step loop's few gaps)."""
+        f_max, delta_t = self.max_force_n, self.transition_distance_m
+        if f_max <= 0.0 or self.bernoulli_coefficient <= 0.0:
+            return 0.0
+        if gap_m >= delta_t:
+            return self.bernoulli_coefficient / (gap_m * gap_m)
+        return f_max * (1.0 - (2.0 / 3.0) * max(gap_m, 0.0) / delta_t)

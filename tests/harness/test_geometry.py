@@ -93,3 +93,22 @@ def test_prism_faces_make_the_vertex_angle():
     angle_from_y = math.atan2(abs(side[0]), abs(side[1]))
     assert angle_from_y == pytest.approx(math.radians(20))
     np.testing.assert_allclose(corners.mean(axis=0), 0.0, atol=1e-15)
+
+
+@pytest.mark.parametrize(
+    "shape,dims",
+    [
+        ("cylinder", {"radius_m": 0.024, "length_m": 0.1}),
+        ("sphere", {"radius_m": 0.025}),
+        ("box", {"half_extents_m": (0.03, 0.02, 0.01)}),
+        ("prism", {"vertex_angle_rad": 0.4, "side_length_m": 0.06, "length_m": 0.03}),
+    ],
+)
+def test_float_query_equals_the_vectorised_reference(shape, dims):
+    closest = ClosestPoint(make_body("object", shape, dims, 0.1))
+    points = np.random.default_rng(3).uniform(-0.1, 0.1, size=(200, 3))
+    signed, reference = closest.query(points)
+    for p, s, c in zip(points, signed, reference, strict=True):
+        gap, cx, cy, cz = closest.query_point(*p.tolist())
+        assert gap == pytest.approx(s, abs=1e-12)
+        np.testing.assert_allclose((cx, cy, cz), c, atol=1e-12)
