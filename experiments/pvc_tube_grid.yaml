@@ -26,6 +26,6 @@ claims:
 tags: [paper, acquisition]
 profiles:
   quick:
-    sweep: {grid: {x_m: {start: 0.0, stop: 0.12, step: 0.03}, y_m: {start: 0.0, stop: 0.09, step: 0.03}}}
+    sweep: {grid: {x_m: {start: 0.0, stop: 0.14, step: 0.02}, y_m: {start: 0.0, stop: 0.12, step: 0.02}}}
   ci:
     sweep: {grid: {x_m: {start: 0.0, stop: 0.12, step: 0.04}, y_m: {start: 0.0, stop: 0.08, step: 0.04}}}

@@ -25,7 +25,7 @@ tags: [paper, acquisition]
 profiles:
   quick:
     sweep:
-      grid: {x_m: {start: 0.0, stop: 0.12, step: 0.04}, y_m: {start: 0.0, stop: 0.08, step: 0.04}}
+      grid: {x_m: {start: 0.0, stop: 0.12, step: 0.03}, y_m: {start: 0.0, stop: 0.09, step: 0.03}}
   ci:
     sweep:
       grid: {x_m: {start: 0.0, stop: 0.12, step: 0.04}, y_m: {start: 0.0, stop: 0.08, step: 0.04}}

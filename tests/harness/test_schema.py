@@ -85,7 +85,7 @@ def test_schema_command_prints_the_json_schema(capsys):
 def test_profiles_change_the_sweep_and_the_hash():
     quick = load_experiment(EXPERIMENTS_DIR / "pvc_tube_grid.yaml", "quick")
     paper = load_experiment(EXPERIMENTS_DIR / "pvc_tube_grid.yaml", "paper")
-    assert paper.sweep.grid.x_m.step == 0.005 and quick.sweep.grid.x_m.step == 0.03
+    assert paper.sweep.grid.x_m.step == 0.005 and quick.sweep.grid.x_m.step == 0.02
     assert quick.content_hash() != paper.content_hash()
     # 5 mm grid, x in [0, 0.14] mirrored (29 columns), y in [0, 0.12] (25 rows), 3 conditions.
     assert len(expand(paper, engines=["mujoco"])) == 29 * 25 * 3
