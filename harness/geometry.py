@@ -93,21 +93,6 @@ def inertia_diag(shape: ShapeKind, dims: dict[str, float], mass_kg: float) -> tu
     raise ValueError(f"unknown shape {shape!r}; valid: cylinder, box, sphere, prism")
 
 
-def projected_area_m2(shape: ShapeKind, dims: dict[str, float]) -> float:
-    """Frontal area for drag, eq. (1), for motion in the grasping plane (normal to local z)."""
-    if shape == "cylinder":
-        return 2.0 * dims["radius_m"] * dims["length_m"]
-    if shape == "sphere":
-        return math.pi * dims["radius_m"] ** 2
-    if shape == "box":
-        hx, hy, hz = dims["half_extents_m"]
-        return 4.0 * max(hx, hy) * hz
-    if shape == "prism":
-        corners = prism_vertices_2d(dims["vertex_angle_rad"], dims["side_length_m"])
-        return float(np.ptp(corners[:, 0])) * dims["length_m"]
-    raise ValueError(f"unknown shape {shape!r}; valid: cylinder, box, sphere, prism")
-
-
 def make_body(
     name: str,
     shape: ShapeKind,
@@ -266,7 +251,7 @@ def _box_query(p: np.ndarray, half: np.ndarray) -> tuple[np.ndarray, np.ndarray]
 
 def quat_to_matrix(quat_wxyz: np.ndarray) -> np.ndarray:
     """Rotation matrix of a unit quaternion (w, x, y, z)."""
-    w, x, y, z = quat_wxyz
+    w, x, y, z = np.asarray(quat_wxyz, dtype=float).tolist()  # floats: numpy scalars are slow
     return np.array(
         [
             [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],

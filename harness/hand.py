@@ -122,6 +122,9 @@ class TendonHand:
         self.closing_time_s = m.closing_time_s if closing_time_s is None else closing_time_s
         self.full_excursion_m = self.routing @ self.u_max
         self._s_open = self.routing @ self.q_open
+        self._rate_ms = self.full_excursion_m / self.closing_time_s
+        self._zero_rate = np.zeros_like(self._rate_ms)
+        self._spring_quadratic = self.stiffness * self.beta / (2.0 * self.u_max)
         self.max_tension_n = max_tension_n(hand.urdf_path, m)
         self.tension_n = np.zeros(len(FINGERS))
         self._tau = np.zeros(n_joints)
@@ -129,14 +132,13 @@ class TendonHand:
     def excursion_reference(self, t_s: float) -> tuple[np.ndarray, np.ndarray]:
         """Tendon excursion (m) from the open pose and its rate (m/s): a 1 s ramp, then hold."""
         if t_s < self.closing_time_s:
-            rate = self.full_excursion_m / self.closing_time_s
-            return rate * t_s, rate
-        return self.full_excursion_m, 0.0 * self.full_excursion_m
+            return self._rate_ms * t_s, self._rate_ms
+        return self.full_excursion_m, self._zero_rate
 
     def spring_torque(self, q: np.ndarray) -> np.ndarray:
         """Preloaded, softening spring torque opposing curl (N m), Sec. II-A."""
         u = q - self.q_open
-        return self.preload + self.stiffness * (u - self.beta * u * u / (2.0 * self.u_max))
+        return self.preload + u * (self.stiffness - self._spring_quadratic * u)
 
     def torques(self, t_s: float, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
         """Joint torques (N m) in `hand.joint_names` order for the state at time t."""

@@ -28,29 +28,45 @@ from harness.physics import CYLINDER_DRAG_COEFFICIENT, WATER_DENSITY_KGM3, Sucti
 from harness.scene import BodySpec, BodyState
 
 
-def projected_area_m2(body: BodySpec, direction_local: np.ndarray) -> float:
-    """Area (m^2) of the body projected on the plane normal to a unit body-frame direction."""
-    d = body.dim
-    if body.shape == "cylinder":
-        c = abs(direction_local[2])
-        s = np.sqrt(max(0.0, 1.0 - c * c))
-        return 2.0 * d("radius_m") * d("length_m") * s + np.pi * d("radius_m") ** 2 * c
-    if body.shape == "sphere":
-        return np.pi * d("radius_m") ** 2
-    if body.shape == "box":
-        hx, hy, hz = d("half_extents_m")
-        faces = 4.0 * np.array([hy * hz, hx * hz, hx * hy])
-        return float(faces @ np.abs(direction_local))
-    if body.shape == "prism":
-        from harness.geometry import prism_vertices_2d
+class ProjectedArea:
+    """Area (m^2) of a body projected on the plane normal to a unit body-frame direction.
 
-        corners = prism_vertices_2d(d("vertex_angle_rad"), d("side_length_m"))
-        width = np.ptp(corners, axis=0)
-        faces = np.array(
-            [width[1] * d("length_m"), width[0] * d("length_m"), 0.5 * width[0] * width[1]]
-        )
-        return float(faces @ np.abs(direction_local))
-    raise ValueError(f"unknown shape {body.shape!r}")
+    The shape's face areas are worked out once; a call is a few float operations.
+    Cylinder: side 2 r L |sin|, end pi r^2 |cos| (the angle to the axis). Box: the sum of its
+    three face areas times |cos| to each face normal (exact). Prism: its bounding box (an
+    approximation, stated). Sphere: pi r^2.
+    """
+
+    def __init__(self, body: BodySpec):
+        d = body.dim
+        self.shape = body.shape
+        if body.shape == "cylinder":
+            self._side = 2.0 * d("radius_m") * d("length_m")
+            self._end = math.pi * d("radius_m") ** 2
+        elif body.shape == "sphere":
+            self._end = math.pi * d("radius_m") ** 2
+        elif body.shape == "box":
+            hx, hy, hz = d("half_extents_m")
+            self._faces = (4.0 * hy * hz, 4.0 * hx * hz, 4.0 * hx * hy)
+        elif body.shape == "prism":
+            from harness.geometry import prism_vertices_2d
+
+            corners = prism_vertices_2d(d("vertex_angle_rad"), d("side_length_m"))
+            wx, wy = np.ptp(corners, axis=0).tolist()
+            length = d("length_m")
+            self._faces = (wy * length, wx * length, 0.5 * wx * wy)
+        else:
+            raise ValueError(f"unknown shape {body.shape!r}")
+
+    def __call__(self, direction_local) -> float:
+        """The projected area for a unit direction (body frame)."""
+        if self.shape == "sphere":
+            return self._end
+        x, y, z = (abs(c) for c in np.asarray(direction_local, dtype=float).tolist())
+        if self.shape == "cylinder":
+            return self._side * math.sqrt(max(0.0, 1.0 - z * z)) + self._end * z
+        fx, fy, fz = self._faces
+        return fx * x + fy * y + fz * z
 
 
 class WaterForces:
@@ -79,6 +95,7 @@ class WaterForces:
         self.drag = drag
         self.half_rho_cd = 0.5 * density_kgm3 * drag_coefficient
         self.closest = ClosestPoint(body)
+        self.projected_area = ProjectedArea(body)
         n = len(distal_links)
         self.suction_n = np.zeros(n)
         self.gap_m = np.full(n, np.inf)
@@ -86,8 +103,9 @@ class WaterForces:
         self.net_force_n = np.zeros(3)
         self._law = suction.law() if suction is not None else None
 
-    def _apply_suction(self, adapter, com, rotation, frames) -> np.ndarray:
-        """Eq. (5) at each orifice, applied to the object and the distal links; net force.
+    def _apply_suction(self, adapter, com, rotation, frames) -> tuple[np.ndarray, np.ndarray]:
+        """Eq. (5) at each orifice: the reactions go to the distal links; returns the net force
+        and torque about the COM on the object.
 
         Plain float arithmetic over the few orifices: on 4-element arrays every numpy call
         costs more than the arithmetic it does (see `bench/step_overhead.py`).
@@ -97,9 +115,9 @@ class WaterForces:
         (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = rotation.tolist()
         normals = rotations[:, :, 2].tolist()
         law, query = self._law, self.closest.query_point
-        name, links = self.body.name, self.distal_links
+        links = self.distal_links
         suction_n, gap_m = self.suction_n, self.gap_m
-        fx = fy = fz = 0.0
+        fx = fy = fz = mx = my = mz = 0.0
         for i, (px, py, pz) in enumerate(positions.tolist()):
             dx, dy, dz = px - cx, py - cy, pz - cz
             gap, qx, qy, qz = query(
@@ -127,9 +145,12 @@ class WaterForces:
             if magnitude == 0.0:
                 continue
             fx, fy, fz = fx + ux, fy + uy, fz + uz
-            adapter.apply_force(name, np.array((ux, uy, uz)), np.array((px + tx, py + ty, pz + tz)))
+            ax, ay, az = dx + tx, dy + ty, dz + tz  # the closest point, from the COM
+            mx += ay * uz - az * uy
+            my += az * ux - ax * uz
+            mz += ax * uy - ay * ux
             adapter.apply_force(links[i], np.array((-ux, -uy, -uz)), positions[i])
-        return np.array((fx, fy, fz))
+        return np.array((fx, fy, fz)), np.array((mx, my, mz))
 
     def apply(self, adapter, state: BodyState, rotation: np.ndarray, frames=None) -> None:
         """Compute this step's forces from the object state and orifice frames, apply them.
@@ -147,12 +168,15 @@ class WaterForces:
             v = state.linear_velocity_ms
             speed = math.sqrt(v @ v)
             if speed > 0.0:
-                area = projected_area_m2(self.body, (v / speed) @ rotation)
+                area = self.projected_area((v @ rotation) / speed)
                 self.drag_n = self.half_rho_cd * area * speed * speed
                 force = v * (-self.half_rho_cd * area * speed)
-                adapter.apply_force(name, force, com)
             else:
                 self.drag_n = 0.0
+        torque = None
         if self._law is not None and frames is not None:
-            force = force + self._apply_suction(adapter, com, rotation, frames)
+            pull, torque = self._apply_suction(adapter, com, rotation, frames)
+            force = force + pull
         self.net_force_n = force
+        if self.drag or torque is not None:
+            adapter.apply_force(name, force, com, torque)
