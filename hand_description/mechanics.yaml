@@ -9,9 +9,9 @@ tendon:
   moment_arms_source: "ASSUMED: dowel-pin tendon routing of Fig. 3(a) at a few mm from each flexure; decreasing distally so the finger curls base first"
   closing_time_s: 1.0
   closing_time_source: "Sec. IV-A: 'the finger tendons were given a controlled speed to close the fingers completely in approximately 1 s'; Fig. 6: 'The hand is closed in 1 s'"
-  servo_gain_n_per_m: 5000.0
+  servo_gain_n_per_m: 20000.0
   servo_damping_ns_per_m: 5.0
-  servo_source: "ASSUMED: stiff tendon-speed servo (lag < 2 mm of the 24 mm stroke at free-closing tension), explicit-stable at dt = 1 ms for the 7 g distal phalanx"
+  servo_source: "ASSUMED: a speed-controlled tendon motor (Sec. IV-A 'a controlled speed') that stops advancing while at its torque limit; the tendon-servo stiffness keeps the excursion error below T_max/k = 3.9 mm and is explicit-stable at dt = 1 ms for the 7 g distal phalanx (omega dt = 0.4)"
   max_pinch_force_n: 5.5
   max_pinch_force_source: "Sec. II-A: 'The actuators provide approximately 5.5-N maximum pinch force'; the tension cap is sized from it with straight fingers by harness.kinematics (J^T f = tau)"
 

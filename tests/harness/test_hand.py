@@ -54,7 +54,8 @@ def test_base_joint_has_the_smallest_preload_and_stiffness_falls_with_curl(hand)
 def test_tendon_routing_torque_is_moment_arm_times_tension(hand):
     tendon = TendonHand(hand)
     q = np.asarray(hand.joint_lower_rad)
-    tau = tendon.torques(0.5, q, np.zeros(12))  # large lag: tension clipped at the cap
+    tendon.torques(0.0, q, np.zeros(12))
+    tau = tendon.torques(0.5, q, np.zeros(12))  # 16 mm of lag: tension clipped at the cap
     assert np.all(tendon.tension_n == pytest.approx(tendon.max_tension_n))
     spring = tendon.spring_torque(q)
     idx = {n: i for i, n in enumerate(hand.joint_names)}
@@ -71,3 +72,19 @@ def test_excursion_reference_shuts_in_the_closing_time(hand):
     s_end, rate_end = tendon.excursion_reference(1.2)
     np.testing.assert_allclose(s_end, tendon.full_excursion_m)
     np.testing.assert_allclose(rate_end, 0.0)
+
+
+def test_a_stalled_motor_stops_advancing(hand):
+    """Fingers held open: the motor winds until the tension cap, then waits (no snap-through
+    when the finger is released)."""
+    tendon = TendonHand(hand, closing_time_s=1.0)
+    q = np.asarray(hand.joint_lower_rad)
+    for step in range(1000):
+        tendon.torques(step * 1e-3, q, np.zeros(12))
+    k = tendon.mechanics.servo_gain_n_per_m
+    lead = tendon.motor_excursion_m
+    assert np.all(tendon.tension_n == pytest.approx(tendon.max_tension_n))
+    # The lead stops within one step's advance of T_max / k (3.9 mm), far short of 32 mm.
+    step_m = tendon.full_excursion_m * 1e-3
+    assert np.all(lead <= tendon.max_tension_n / k + step_m + 1e-12)
+    assert np.all(lead >= tendon.max_tension_n / k - step_m)
