@@ -16,13 +16,14 @@ tendon:
   max_pinch_force_source: "Sec. II-A: 'The actuators provide approximately 5.5-N maximum pinch force'; the tension cap is sized from it with straight fingers by harness.kinematics (J^T f = tau)"
 
 springs:
-  preload_nm: [0.010, 0.015, 0.020]
+  preload_nm: [0.005, 0.0075, 0.010]
   preload_source: >-
     Sec. II-A: 'Elastic bands are stretched in order to create preload at each joint, with the
-    base joint having the smallest preload'. Magnitudes ASSUMED, then CALIBRATED (one common
-    scale for all engines, on one claim: pvc_tube_grid.suction_gain_pct, 34 %) with
-    `scripts/calibrate.py --profile paper --grid-step-m 0.02 --scales 0.5,1,2` on 2026-12-12:
-    mean suction gain over the three engines 19.6 % (x0.5), 23.9 % (x1), 19.2 % (x2); x1 kept.
+    base joint having the smallest preload'. Magnitudes ASSUMED as 10 / 15 / 20 mN m, then
+    CALIBRATED (one common scale for all engines, on one claim: pvc_tube_grid.suction_gain_pct,
+    34 %) with `scripts/calibrate.py --profile paper --grid-step-m 0.02 --scales
+    0.25,0.5,1,2` on 2026-12-12: mean suction gain over the three engines 6.6 % (x0.25),
+    18.0 % (x0.5), 14.3 % (x1), 15.5 % (x2); x0.5 kept.
   stiffness_nm_per_rad: [0.015, 0.015, 0.015]
   stiffness_source: "ASSUMED: stiffness at the open pose, small next to the preload so the fingers are 'easy to close'"
   stiffness_drop_at_full_curl: 0.5

@@ -34,7 +34,8 @@ def test_open_hand_at_rest_feels_only_the_preload(hand):
     # (5 N s/m x 32.1 mm/s), against the springs' preload.
     _, rate = tendon.excursion_reference(0.0)
     tension = tendon.mechanics.servo_damping_ns_per_m * rate[0]
-    expected = np.tile([0.006, 0.005, 0.004], 4) * tension - np.tile([0.010, 0.015, 0.020], 4)
+    preload = np.tile(HandMechanics.load().preload_nm, 4)
+    expected = np.tile([0.006, 0.005, 0.004], 4) * tension - preload
     np.testing.assert_allclose(tau, expected, atol=1e-15)
 
 
