@@ -335,8 +335,10 @@ claims:
       ±5 percentage points, about one boundary cell pair of the 10-kg region on the 1-cm
       grid.
     required: true
-    ci: true
+    ci: false
     calibrated: false
+    note: >-
+      Not scored in CI: the CI profile's 4 cm grid cannot resolve a change of a few cells at the region's edge; scored at the quick and paper profiles.
 
   - id: mass_sweep.max_suction_gain_pct_above_2kg
     experiment: mass_sweep
