@@ -1,11 +1,9 @@
 """The RSRX hand's mechanics, once, for every engine: tendons, preloaded springs, closing servo.
 
 Each finger has one tendon running over its three joints with moment arms r_j (Sec. II-A,
-Fig. 3). Its motor winds the tendon at a controlled speed so that the hand shuts in about 1 s
-(Sec. IV-A), and stops advancing while it is at its torque limit (stalled on an object). The
-tendon tension T is that of a stiff servo between the motor's excursion and the tendon's,
-clipped to [0, T_max] where T_max gives the 5.5 N maximum pinch with straight fingers
-(Sec. II-A). Joint torque:
+Fig. 3). The tendon is driven at a controlled speed so that the hand shuts in about 1 s
+(Sec. IV-A); its tension T is that of a stiff excursion servo, clipped to [0, T_max] where
+T_max gives the 5.5 N maximum pinch with straight fingers (Sec. II-A). Joint torque:
 
     tau_j = r_j T - (P_j + k_j (u_j - beta u_j^2 / (2 u_max))) - c_j qd_j
     u_j = q_j - q_open_j
@@ -129,8 +127,6 @@ class TendonHand:
         self._spring_quadratic = self.stiffness * self.beta / (2.0 * self.u_max)
         self.max_tension_n = max_tension_n(hand.urdf_path, m)
         self.tension_n = np.zeros(len(FINGERS))
-        self.motor_excursion_m = np.zeros(len(FINGERS))
-        self._last_t_s: float | None = None
         self._tau = np.zeros(n_joints)
 
     def excursion_reference(self, t_s: float) -> tuple[np.ndarray, np.ndarray]:
@@ -144,28 +140,9 @@ class TendonHand:
         u = q - self.q_open
         return self.preload + u * (self.stiffness - self._spring_quadratic * u)
 
-    def _advance_motors(self, t_s: float) -> np.ndarray:
-        """Move each tendon motor on at the closing speed unless it is stalled; its rate.
-
-        A speed-controlled motor at its torque limit stops advancing (Sec. IV-A: "a
-        controlled speed"): its excursion never runs more than T_max / k ahead of the tendon,
-        so a finger released by a slipping object does not snap through.
-        """
-        running = (self.tension_n < self.max_tension_n) & (
-            self.motor_excursion_m < self.full_excursion_m
-        )
-        if self._last_t_s is not None:
-            step = self._rate_ms * (t_s - self._last_t_s)
-            self.motor_excursion_m = np.minimum(
-                self.motor_excursion_m + np.where(running, step, 0.0), self.full_excursion_m
-            )
-        self._last_t_s = t_s
-        return np.where(running, self._rate_ms, 0.0)
-
     def torques(self, t_s: float, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
         """Joint torques (N m) in `hand.joint_names` order for the state at time t."""
-        sd_ref = self._advance_motors(t_s)
-        s_ref = self.motor_excursion_m
+        s_ref, sd_ref = self.excursion_reference(t_s)
         s = self.routing @ q - self._s_open
         sd = self.routing @ qd
         tension = self.mechanics.servo_gain_n_per_m * (s_ref - s)
