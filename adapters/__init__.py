@@ -10,15 +10,15 @@ from __future__ import annotations
 from typing import Any
 
 ENGINES: dict[str, str] = {
-    "mujoco": "adapters.mujoco:MujocoAdapter",
-    "pybullet": "adapters.pybullet:PybulletAdapter",
-    "dart": "adapters.dart:DartAdapter",
+    "mujoco": "suctionbench.adapters.mujoco:MujocoAdapter",
+    "pybullet": "suctionbench.adapters.pybullet:PybulletAdapter",
+    "dart": "suctionbench.adapters.dart:DartAdapter",
 }
 
 
 def make_adapter(engine: str, solver: dict[str, Any] | None = None):
     """A fresh adapter for `engine`, with solver overrides; `ValueError` for an unknown name."""
-    from adapters.base import resolve
+    from suctionbench.adapters.base import resolve
 
     if engine not in ENGINES:
         raise ValueError(f"unknown engine {engine!r}; valid: {', '.join(ENGINES)}")

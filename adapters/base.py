@@ -1,11 +1,12 @@
 """The one interface every engine adapter implements, in physical terms and harness types.
 
 Adapters translate; they hold no physics. Every force law lives in `harness.physics` and every
-hand law in `harness.hand`, and reaches the engine through `set_joint_torques` and `apply_force`.
+hand law in `harness.model.hand`, and reaches the engine through `set_joint_torques` and
+`apply_force`.
 Callers never see an engine handle and never branch on the engine.
 
 Conventions shared by all adapters:
-    * world frame = grasp frame (`harness.scene`); SI units; quaternions are (w, x, y, z);
+    * world frame = grasp frame (`harness.model.scene`); SI units; quaternions are (w, x, y, z);
     * joints are addressed by the names in `scene.hand.joint_names`, in that order, whatever
       order the engine keeps them in (DART and Pinocchio sort by name, MuJoCo and PyBullet
       follow the file);
@@ -21,7 +22,7 @@ from typing import Any, ClassVar, Protocol, runtime_checkable
 
 import numpy as np
 
-from harness.scene import BodyState, Capabilities, Contact, Scene
+from suctionbench.harness.model.scene import BodyState, Capabilities, Contact, Scene
 
 
 class DivergenceError(RuntimeError):

@@ -42,8 +42,8 @@ from typing import Any, ClassVar
 import dartpy as dart
 import numpy as np
 
-from harness.geometry import quat_to_matrix
-from harness.scene import BodyState, Capabilities, Contact, Scene
+from suctionbench.harness.model.geometry import quat_to_matrix
+from suctionbench.harness.model.scene import BodyState, Capabilities, Contact, Scene
 
 _DETECTORS = {
     "ode": dart.collision.OdeCollisionDetector,

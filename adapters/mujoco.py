@@ -45,7 +45,7 @@ from typing import Any, ClassVar
 import mujoco
 import numpy as np
 
-from harness.scene import BodyState, Capabilities, Contact, Scene
+from suctionbench.harness.model.scene import BodyState, Capabilities, Contact, Scene
 
 _MAX_LINEAR_SPEED_MS = 100.0
 _MAX_ANGULAR_SPEED_RADS = 1e4

@@ -57,7 +57,14 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from harness.scene import BodySpec, BodyState, Capabilities, Contact, Primitive, Scene
+from suctionbench.harness.model.scene import (
+    BodySpec,
+    BodyState,
+    Capabilities,
+    Contact,
+    Primitive,
+    Scene,
+)
 
 
 def _import_pybullet():
@@ -76,7 +83,6 @@ def _import_pybullet():
 
 
 pybullet = _import_pybullet()
-
 
 
 _HAND = "hand"

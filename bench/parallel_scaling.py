@@ -16,19 +16,18 @@ import tempfile
 import time
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-
-from harness.experiments import EXPERIMENTS_DIR  # noqa: E402
-from harness.reproduce import run_experiment  # noqa: E402
-from harness.schema import load_experiment  # noqa: E402
-from harness.store import NONDETERMINISTIC_COLUMNS  # noqa: E402
+from suctionbench.harness.paths import EXPERIMENTS_DIR
+from suctionbench.harness.reproduce import run_experiment
+from suctionbench.harness.runs.schema import load_experiment
+from suctionbench.harness.runs.store import NONDETERMINISTIC_COLUMNS
 
 
 def _pass(experiment, engines, workers: int):
     with tempfile.TemporaryDirectory() as tmp:
         start = time.perf_counter()
-        table = run_experiment(experiment, Path(tmp), engines=engines, workers=workers,
-                               record="none")
+        table = run_experiment(
+            experiment, Path(tmp), engines=engines, workers=workers, record="none"
+        )
         seconds = time.perf_counter() - start
     return len(table) / seconds, table.drop(columns=list(NONDETERMINISTIC_COLUMNS))
 
@@ -57,10 +56,12 @@ def main() -> int:
     if args.json:
         print(json.dumps(result))
     else:
-        print(f"{result['trials']} trials of {args.experiment} ({args.profile}, "
-              f"{','.join(engines)}): 1 worker {rate_1:.2f}/s, 2 workers {rate_2:.2f}/s, "
-              f"speedup {result['speedup']:.2f}x, identical tables: "
-              f"{result['tables_identical']}")
+        print(
+            f"{result['trials']} trials of {args.experiment} ({args.profile}, "
+            f"{','.join(engines)}): 1 worker {rate_1:.2f}/s, 2 workers {rate_2:.2f}/s, "
+            f"speedup {result['speedup']:.2f}x, identical tables: "
+            f"{result['tables_identical']}"
+        )
     return 0
 
 

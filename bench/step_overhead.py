@@ -19,12 +19,9 @@ import json
 import statistics
 import sys
 import time
-from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-
-from adapters import ENGINES  # noqa: E402
-from harness.trial import AcquisitionTrial, prepare  # noqa: E402
+from suctionbench.adapters import ENGINES
+from suctionbench.harness.trials.acquisition import AcquisitionTrial, prepare
 
 STEPS = 1500
 REPEATS = 3
@@ -93,8 +90,10 @@ def main() -> int:
     else:
         print(f"{'engine':10s} {'bare us/step':>13s} {'harness us/step':>16s} {'ratio':>6s}")
         for r in rows:
-            print(f"{r['engine']:10s} {r['bare_us_per_step']:13.1f} "
-                  f"{r['harness_us_per_step']:16.1f} {r['ratio']:6.2f}")
+            print(
+                f"{r['engine']:10s} {r['bare_us_per_step']:13.1f} "
+                f"{r['harness_us_per_step']:16.1f} {r['ratio']:6.2f}"
+            )
     return 0
 
 

@@ -12,7 +12,7 @@ import math
 import sys
 from pathlib import Path
 
-from adapters import ENGINES
+from suctionbench.adapters import ENGINES
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_ENGINE = 0, 1, 2, 3
 
@@ -48,7 +48,7 @@ def _finite(text: str) -> float:
 
 
 def _cmd_hand_export(args) -> int:
-    from harness.hand_model import export
+    from suctionbench.harness.model.hand_model import export
 
     try:
         out = export(args.format, Path(args.out), dict(args.arg or []))
@@ -59,7 +59,11 @@ def _cmd_hand_export(args) -> int:
 
 
 def _cmd_trial(args) -> int:
-    from harness.trial import AcquisitionTrial, ObjectParams, run_acquisition
+    from suctionbench.harness.trials.acquisition import (
+        AcquisitionTrial,
+        ObjectParams,
+        run_acquisition,
+    )
 
     if args.object == "cylinder":
         if args.length_m is None:
@@ -78,7 +82,7 @@ def _cmd_trial(args) -> int:
     )
     recorder = None
     if args.mcap:
-        from harness.mcap_log import TrialRecorder
+        from suctionbench.harness.logs.mcap import TrialRecorder
 
         recorder = TrialRecorder.for_single_trial(Path(args.mcap), trial)
     try:
@@ -116,7 +120,7 @@ def _json_default(value):
 
 
 def _cmd_validate(args) -> int:
-    from harness.schema import validate_file
+    from suctionbench.harness.runs.schema import validate_file
 
     problems = validate_file(args.file)
     for line in problems:
@@ -128,7 +132,7 @@ def _cmd_validate(args) -> int:
 
 
 def _cmd_schema(args) -> int:
-    from harness.schema import json_schema
+    from suctionbench.harness.runs.schema import json_schema
 
     print(json.dumps(json_schema(), indent=2))
     return EXIT_OK
@@ -152,8 +156,8 @@ def _workers_arg(text: str) -> int:
 
 
 def _cmd_run(args) -> int:
-    from harness.reproduce import run_experiment
-    from harness.schema import ExperimentError, load_experiment
+    from suctionbench.harness.reproduce import run_experiment
+    from suctionbench.harness.runs.schema import ExperimentError, load_experiment
 
     try:
         experiment = load_experiment(args.file, args.profile)
@@ -177,13 +181,13 @@ def _cmd_run(args) -> int:
 
 
 def _cmd_check(args) -> int:
-    from harness.check import run_check
+    from suctionbench.harness.scoring.check import run_check
 
     return run_check(Path(args.run_dir), as_json=args.json, ci_only=args.ci)
 
 
 def _cmd_reproduce(args) -> int:
-    from harness.reproduce import reproduce
+    from suctionbench.harness.reproduce import reproduce
 
     return reproduce(
         profile=args.profile,

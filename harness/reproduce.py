@@ -13,8 +13,10 @@ import sys
 import time
 from pathlib import Path
 
-from harness.experiments import EXPERIMENTS_DIR, PAPER_EXPERIMENTS, expand, experiment_params
-from harness.schema import SCHEMA_VERSION, Experiment, load_experiment
+from suctionbench.harness.paths import EXPERIMENTS_DIR
+from suctionbench.harness.runs.catalogue import PAPER_EXPERIMENTS
+from suctionbench.harness.runs.experiments import expand, experiment_params
+from suctionbench.harness.runs.schema import SCHEMA_VERSION, Experiment, load_experiment
 
 
 def run_experiment(
@@ -28,8 +30,8 @@ def run_experiment(
     profile=None,
 ):
     """Run one validated experiment into `out`; returns its table."""
-    from harness.experiments import run_record
-    from harness.runner import run_records_to_store
+    from suctionbench.harness.runs.experiments import run_record
+    from suctionbench.harness.runs.runner import run_records_to_store
 
     records = expand(experiment, list(engines) if engines else None)
     return run_records_to_store(
@@ -84,8 +86,8 @@ def reproduce(
         "experiments": experiments,
     }
     (out_dir / "run.json").write_text(json.dumps(index, indent=2) + "\n")
-    from harness.check import run_check
-    from harness.report import write_report
+    from suctionbench.harness.scoring.check import run_check
+    from suctionbench.harness.scoring.report import write_report
 
     report = write_report(out_dir)
     print(f"all experiments in {time.perf_counter() - start:.0f} s", file=sys.stderr)

@@ -21,13 +21,11 @@ import sys
 import tempfile
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-
-from harness.experiments import EXPERIMENTS_DIR  # noqa: E402
-from harness.hand import HandMechanics  # noqa: E402
-from harness.metrics import region_area_m2, suction_gain_pct  # noqa: E402
-from harness.reproduce import run_experiment  # noqa: E402
-from harness.schema import load_experiment  # noqa: E402
+from suctionbench.harness.model.hand import HandMechanics
+from suctionbench.harness.paths import EXPERIMENTS_DIR
+from suctionbench.harness.reproduce import run_experiment
+from suctionbench.harness.runs.schema import load_experiment
+from suctionbench.harness.scoring.metrics import region_area_m2, suction_gain_pct
 
 TARGET_GAIN_PCT = 34.0
 
@@ -53,8 +51,9 @@ def evaluate(
             }
         )
     experiment = experiment.model_copy(update=update)
-    table = run_experiment(experiment, out_root / f"scale_{scale:g}", workers=workers,
-                           profile=profile)
+    table = run_experiment(
+        experiment, out_root / f"scale_{scale:g}", workers=workers, profile=profile
+    )
     grid = experiment.sweep.grid
     step = (grid.x_m.step, grid.y_m.step)
     result = {"scale": scale, "preload_nm": preload, "gain_pct": {}, "area_drag_m2": {}}
@@ -72,8 +71,12 @@ def main() -> int:
     parser.add_argument("--profile", default="quick", choices=("ci", "quick", "paper"))
     parser.add_argument("--scales", default="0.5,1,2")
     parser.add_argument("--workers", type=int, default=None)
-    parser.add_argument("--grid-step-m", type=float, default=None,
-                        help="override the profile's grid step (e.g. 0.02)")
+    parser.add_argument(
+        "--grid-step-m",
+        type=float,
+        default=None,
+        help="override the profile's grid step (e.g. 0.02)",
+    )
     parser.add_argument("--out", default=None, help="keep the runs here (default: a temp dir)")
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as tmp:
@@ -84,11 +87,15 @@ def main() -> int:
         ]
     for r in results:
         per_engine = ", ".join(f"{e} {g:+.1f} %" for e, g in sorted(r["gain_pct"].items()))
-        print(f"preload x{r['scale']:g} {r['preload_nm']}: mean gain {r['mean_gain_pct']:+.1f} %"
-              f" ({per_engine})")
+        print(
+            f"preload x{r['scale']:g} {r['preload_nm']}: mean gain {r['mean_gain_pct']:+.1f} %"
+            f" ({per_engine})"
+        )
     best = min(results, key=lambda r: abs(r["mean_gain_pct"] - TARGET_GAIN_PCT))
-    print(f"best: preload_nm: {best['preload_nm']} (mean gain {best['mean_gain_pct']:+.1f} %, "
-          f"target {TARGET_GAIN_PCT:.0f} %)")
+    print(
+        f"best: preload_nm: {best['preload_nm']} (mean gain {best['mean_gain_pct']:+.1f} %, "
+        f"target {TARGET_GAIN_PCT:.0f} %)"
+    )
     return 0
 
 

@@ -11,7 +11,7 @@ import pytest
 import yaml
 from pydantic import ValidationError
 
-from harness.claims import (
+from suctionbench.harness.scoring.claims import (
     DEFAULT_PATH,
     EXPERIMENTS,
     METRICS,

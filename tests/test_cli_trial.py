@@ -6,14 +6,40 @@ import json
 
 import pytest
 
-from harness.cli import main
+from suctionbench.harness.cli import main
 
-ARGS = ["trial", "--engine", "mujoco", "--object", "cylinder", "--diameter-m", "0.048",
-        "--length-m", "0.1", "--mass-kg", "0.110", "--y-m", "0.02", "--condition",
-        "drag_suction", "--json"]
-KEYS = {"engine", "engine_version", "outcome", "success", "sim_time_s", "steps", "wall_time_s",
-        "final_position_m", "finger_contacts", "peak_suction_n", "peak_drag_n",
-        "solver_settings"}
+ARGS = [
+    "trial",
+    "--engine",
+    "mujoco",
+    "--object",
+    "cylinder",
+    "--diameter-m",
+    "0.048",
+    "--length-m",
+    "0.1",
+    "--mass-kg",
+    "0.110",
+    "--y-m",
+    "0.02",
+    "--condition",
+    "drag_suction",
+    "--json",
+]
+KEYS = {
+    "engine",
+    "engine_version",
+    "outcome",
+    "success",
+    "sim_time_s",
+    "steps",
+    "wall_time_s",
+    "final_position_m",
+    "finger_contacts",
+    "peak_suction_n",
+    "peak_drag_n",
+    "solver_settings",
+}
 
 
 def test_centred_tube_prints_one_json_object_and_exits_0(capsys):
@@ -29,8 +55,7 @@ def test_far_tube_is_a_failed_grasp_exit_1(capsys):
     assert json.loads(capsys.readouterr().out)["outcome"] == "missed"
 
 
-@pytest.mark.parametrize("bad", [["--mass-kg", "-1"], ["--engine", "gazebo"],
-                                 ["--x-m", "nan"]])
+@pytest.mark.parametrize("bad", [["--mass-kg", "-1"], ["--engine", "gazebo"], ["--x-m", "nan"]])
 def test_bad_argument_is_one_line_and_exit_2(bad, capsys):
     args = [*ARGS, "--x-m", "0.0"]
     for i in range(0, len(bad), 2):

@@ -7,9 +7,9 @@ import xml.etree.ElementTree as ET
 import numpy as np
 import pytest
 
-from harness.cli import main
-from harness.hand_model import FINGERS, compile_urdf, hand_spec
-from harness.kinematics import ReferenceKinematics
+from suctionbench.harness.cli import main
+from suctionbench.harness.model.hand_model import FINGERS, compile_urdf, hand_spec
+from suctionbench.harness.model.kinematics import ReferenceKinematics
 
 
 @pytest.fixture(scope="module")

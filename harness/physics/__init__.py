@@ -4,9 +4,9 @@ Drag, eq. (1); suction, eqs. (2)-(6); pinch security, eqs. (7)-(8); friction, Ta
 Pure numpy: functions broadcast over arrays and give ``np.float64`` for scalar input.
 """
 
-from harness.physics.constants import CYLINDER_DRAG_COEFFICIENT, WATER_DENSITY_KGM3
-from harness.physics.drag import drag_force
-from harness.physics.friction import (
+from suctionbench.harness.physics.constants import CYLINDER_DRAG_COEFFICIENT, WATER_DENSITY_KGM3
+from suctionbench.harness.physics.drag import drag_force
+from suctionbench.harness.physics.friction import (
     FRICTION_MATERIALS,
     FRICTION_MEDIA,
     FRICTION_STATES,
@@ -16,8 +16,12 @@ from harness.physics.friction import (
     friction_std,
     friction_std_pct,
 )
-from harness.physics.pinch import critical_angle, pinch_max_pullout, pinch_squeeze_limit
-from harness.physics.suction import (
+from suctionbench.harness.physics.pinch import (
+    critical_angle,
+    pinch_max_pullout,
+    pinch_squeeze_limit,
+)
+from suctionbench.harness.physics.suction import (
     Orifice,
     Pump,
     SuctionLaw,

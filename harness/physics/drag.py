@@ -5,8 +5,8 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from harness.physics._util import as_float, result
-from harness.physics.constants import CYLINDER_DRAG_COEFFICIENT, WATER_DENSITY_KGM3
+from suctionbench.harness.physics._util import as_float, result
+from suctionbench.harness.physics.constants import CYLINDER_DRAG_COEFFICIENT, WATER_DENSITY_KGM3
 
 
 def drag_force(

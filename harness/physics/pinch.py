@@ -24,7 +24,7 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from harness.physics._util import as_float, result
+from suctionbench.harness.physics._util import as_float, result
 
 
 def critical_angle(mu: ArrayLike) -> np.float64 | NDArray[np.float64]:

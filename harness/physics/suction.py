@@ -14,8 +14,8 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from harness.physics._util import as_float, result
-from harness.physics.constants import WATER_DENSITY_KGM3
+from suctionbench.harness.physics._util import as_float, result
+from suctionbench.harness.physics.constants import WATER_DENSITY_KGM3
 
 _M3S_PER_LPM = 1e-3 / 60.0  # 1 L/min in m^3/s
 

@@ -10,14 +10,14 @@ import math
 import numpy as np
 import pytest
 
-from adapters import ENGINES, make_adapter
-from harness.geometry import make_body, quat_about_x
-from harness.hand_model import hand_spec
-from harness.kinematics import ReferenceKinematics
-from harness.physics import SuctionModel, suction_force
-from harness.scene import PairFriction, Scene
-from harness.trial import AcquisitionTrial, run_acquisition
-from harness.water import WaterForces
+from suctionbench.adapters import ENGINES, make_adapter
+from suctionbench.harness.model.geometry import make_body, quat_about_x
+from suctionbench.harness.model.hand_model import hand_spec
+from suctionbench.harness.model.kinematics import ReferenceKinematics
+from suctionbench.harness.model.scene import PairFriction, Scene
+from suctionbench.harness.model.water import WaterForces
+from suctionbench.harness.physics import SuctionModel, suction_force
+from suctionbench.harness.trials.acquisition import AcquisitionTrial, run_acquisition
 
 ENGINE_NAMES = tuple(ENGINES)
 
@@ -28,8 +28,9 @@ def hand():
 
 
 def _tube(position=(0.0, 0.044, 0.0), **kw):
-    return make_body("object", "cylinder", {"radius_m": 0.024, "length_m": 0.1}, 0.110,
-                     position_m=position, **kw)
+    return make_body(
+        "object", "cylinder", {"radius_m": 0.024, "length_m": 0.1}, 0.110, position_m=position, **kw
+    )
 
 
 def _built(engine, scene):
@@ -73,8 +74,9 @@ def test_orifice_poses_match_pinocchio_at_20_random_configurations(engine, hand)
         q = rng.uniform(lower, upper)
         adapter.set_joint_state(q, np.zeros(12))
         positions, rotations = adapter.frame_poses()
-        ref_p, ref_r = kin.frame_poses(dict(zip(hand.joint_names, q, strict=True)),
-                                       hand.frame_names)
+        ref_p, ref_r = kin.frame_poses(
+            dict(zip(hand.joint_names, q, strict=True)), hand.frame_names
+        )
         worst = max(worst, float(np.max(np.abs(positions - ref_p))))
         np.testing.assert_allclose(rotations, ref_r, atol=1e-6)
     assert worst < 1e-6
@@ -82,8 +84,14 @@ def test_orifice_poses_match_pinocchio_at_20_random_configurations(engine, hand)
 
 @pytest.mark.parametrize("engine", ENGINE_NAMES)
 def test_off_centre_force_gives_the_analytic_velocity_change_in_one_step(engine):
-    body = make_body("object", "box", {"half_extents_m": (0.03, 0.02, 0.01)}, 0.5,
-                     position_m=(0.1, 0.2, 0.3), quat_wxyz=quat_about_x(0.4))
+    body = make_body(
+        "object",
+        "box",
+        {"half_extents_m": (0.03, 0.02, 0.01)},
+        0.5,
+        position_m=(0.1, 0.2, 0.3),
+        quat_wxyz=quat_about_x(0.4),
+    )
     adapter = _built(engine, Scene(bodies=(body,), timestep_s=1e-3))
     state = adapter.body_state("object")
     force = np.array([0.3, -0.2, 0.5])
@@ -100,7 +108,7 @@ def test_off_centre_force_gives_the_analytic_velocity_change_in_one_step(engine)
 
 
 def _rotation(q):
-    from harness.geometry import quat_to_matrix
+    from suctionbench.harness.model.geometry import quat_to_matrix
 
     return quat_to_matrix(np.asarray(q))
 
@@ -121,9 +129,18 @@ def test_applied_suction_equals_the_shared_model_at_the_analytic_gap(engine, han
     state = adapter.body_state("object")
     water.apply(adapter, state, np.eye(3), adapter.frame_poses())
     assert water.gap_m[0] == pytest.approx(gap, abs=1e-9)
-    assert water.suction_n[0] == pytest.approx(float(suction_force(
-        gap, model.pump.max_flow_m3s, model.pump.max_force_n, model.orifice.diameter_m,
-        model.orifice.pad_width_m)), rel=1e-12)
+    assert water.suction_n[0] == pytest.approx(
+        float(
+            suction_force(
+                gap,
+                model.pump.max_flow_m3s,
+                model.pump.max_force_n,
+                model.orifice.diameter_m,
+                model.orifice.pad_width_m,
+            )
+        ),
+        rel=1e-12,
+    )
     adapter.step()
     dv = adapter.body_state("object").linear_velocity_ms
     applied = dv * 0.110 / 1e-3
@@ -142,10 +159,22 @@ def test_neutrally_buoyant_object_drifts_less_than_1mm_in_1s(engine, hand):
 
 @pytest.mark.parametrize("engine", ENGINE_NAMES)
 def test_box_with_pair_mu_half_breaks_away_at_half_the_normal_force(engine):
-    plate = make_body("plate", "box", {"half_extents_m": (0.2, 0.2, 0.01)}, 10.0,
-                      position_m=(0, 0, -0.01), fixed=True)
-    box = make_body("box", "box", {"half_extents_m": (0.025, 0.025, 0.025)}, 1.0,
-                    position_m=(0, 0, 0.025), neutrally_buoyant=False)
+    plate = make_body(
+        "plate",
+        "box",
+        {"half_extents_m": (0.2, 0.2, 0.01)},
+        10.0,
+        position_m=(0, 0, -0.01),
+        fixed=True,
+    )
+    box = make_body(
+        "box",
+        "box",
+        {"half_extents_m": (0.025, 0.025, 0.025)},
+        1.0,
+        position_m=(0, 0, 0.025),
+        neutrally_buoyant=False,
+    )
     scene = Scene(bodies=(plate, box), friction=(PairFriction("plate", "box", 0.5),))
     adapter = _built(engine, scene)
     for _ in range(300):  # settle
@@ -166,8 +195,7 @@ def test_box_with_pair_mu_half_breaks_away_at_half_the_normal_force(engine):
 
 @pytest.mark.parametrize("engine", ENGINE_NAMES)
 def test_same_trial_twice_is_identical(engine):
-    trial = AcquisitionTrial(engine=engine, x_m=0.03, y_m=0.02, close_time_s=0.3,
-                             hold_time_s=0.05)
+    trial = AcquisitionTrial(engine=engine, x_m=0.03, y_m=0.02, close_time_s=0.3, hold_time_s=0.05)
     a, b = run_acquisition(trial), run_acquisition(trial)
     assert a.final_position_m == b.final_position_m
     assert a.outcome == b.outcome and a.peak_suction_n == b.peak_suction_n

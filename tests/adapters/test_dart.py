@@ -1,6 +1,6 @@
 """DART adapter (dartpy 6.20): loading, kinematics against Pinocchio, forces, friction, determinism.
 
-Self-contained: every scene is built here from `harness.geometry.make_body` and the one xacro.
+Self-contained: every scene is built here from `harness.model.geometry.make_body` and the one xacro.
 """
 
 from __future__ import annotations
@@ -12,10 +12,10 @@ import pytest
 
 dart = pytest.importorskip("dartpy")
 
-from adapters.dart import DartAdapter  # noqa: E402
-from harness.geometry import make_body, quat_to_matrix  # noqa: E402
-from harness.hand_model import hand_spec  # noqa: E402
-from harness.scene import BodyState, PairFriction, Scene  # noqa: E402
+from suctionbench.adapters.dart import DartAdapter  # noqa: E402
+from suctionbench.harness.model.geometry import make_body, quat_to_matrix  # noqa: E402
+from suctionbench.harness.model.hand_model import hand_spec  # noqa: E402
+from suctionbench.harness.model.scene import BodyState, PairFriction, Scene  # noqa: E402
 
 DT = 1e-3
 G = (0.0, 0.0, -9.81)

@@ -1,25 +1,22 @@
 """MuJoCo adapter: loading, kinematics against Pinocchio, forces, friction, limits, determinism.
 
-Self-contained (no conftest): builds its scenes from `harness.geometry` and `harness.hand_model`.
+Self-contained (no conftest): builds its scenes from `harness.model.geometry` and
+`harness.model.hand_model`.
 """
 
 from __future__ import annotations
 
-import sys
 import xml.etree.ElementTree as ET
-from pathlib import Path
 
 import numpy as np
 import pytest
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[2]))
-
 mujoco = pytest.importorskip("mujoco")
 
-from adapters.mujoco import MujocoAdapter  # noqa: E402
-from harness.geometry import make_body, quat_to_matrix  # noqa: E402
-from harness.hand_model import hand_spec  # noqa: E402
-from harness.scene import BodyState, PairFriction, Scene  # noqa: E402
+from suctionbench.adapters.mujoco import MujocoAdapter  # noqa: E402
+from suctionbench.harness.model.geometry import make_body, quat_to_matrix  # noqa: E402
+from suctionbench.harness.model.hand_model import hand_spec  # noqa: E402
+from suctionbench.harness.model.scene import BodyState, PairFriction, Scene  # noqa: E402
 
 DT = 1e-3
 G = 9.81

@@ -14,11 +14,11 @@ import numpy as np
 import pinocchio as pin
 import pytest
 
-from adapters.base import EngineAdapter
-from adapters.pybullet import PybulletAdapter
-from harness.geometry import make_body, quat_to_matrix
-from harness.hand_model import hand_spec
-from harness.scene import BodyState, PairFriction, Scene
+from suctionbench.adapters.base import EngineAdapter
+from suctionbench.adapters.pybullet import PybulletAdapter
+from suctionbench.harness.model.geometry import make_body, quat_to_matrix
+from suctionbench.harness.model.hand_model import hand_spec
+from suctionbench.harness.model.scene import BodyState, PairFriction, Scene
 
 DT = 1e-3
 CLOSE_TORQUE_NM = 0.02

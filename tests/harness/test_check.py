@@ -11,14 +11,14 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from harness.check import (
+from suctionbench.harness.scoring.check import (
     RunDirError,
     check_run,
     load_run,
     run_check,
     write_baseline,
 )
-from harness.claims import load_published
+from suctionbench.harness.scoring.claims import load_published
 
 STEP = 0.01
 PARAMS = {"grid_step_m": STEP, "mirror_x": True, "engines": ["mujoco", "dart"]}

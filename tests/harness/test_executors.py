@@ -24,10 +24,10 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from harness.executors import error_row, run_records
-from harness.mcap_log import FrameBuffer
-from harness.runner import run_records_to_store
-from harness.store import NONDETERMINISTIC_COLUMNS
+from suctionbench.harness.logs.mcap import FrameBuffer
+from suctionbench.harness.runs.executors import error_row, run_records
+from suctionbench.harness.runs.runner import run_records_to_store
+from suctionbench.harness.runs.store import NONDETERMINISTIC_COLUMNS
 
 REPO = Path(__file__).resolve().parents[2]
 HERE = Path(__file__).resolve().parent
@@ -237,7 +237,7 @@ def _mujoco_works() -> bool:
     if importlib.util.find_spec("mujoco") is None or not (REPO / "adapters/mujoco.py").exists():
         return False
     try:
-        from adapters import make_adapter
+        from suctionbench.adapters import make_adapter
 
         make_adapter("mujoco")
     except Exception:
@@ -247,7 +247,7 @@ def _mujoco_works() -> bool:
 
 def mujoco_trials():
     """A few short real MuJoCo acquisition trials (0.25 s simulated each)."""
-    from harness.trial import AcquisitionTrial
+    from suctionbench.harness.trials.acquisition import AcquisitionTrial
 
     return [
         AcquisitionTrial(engine="mujoco", condition=c, x_m=x, close_time_s=0.2, hold_time_s=0.05)
@@ -258,7 +258,7 @@ def mujoco_trials():
 
 @pytest.mark.skipif(not _mujoco_works(), reason="the MuJoCo adapter is not available")
 def test_real_mujoco_trials_identical_with_one_and_two_workers(tmp_path):
-    from harness.runner import acquisition_run_fn
+    from suctionbench.harness.runs.runner import acquisition_run_fn
 
     records = mujoco_trials()
     one, two = (

@@ -6,9 +6,9 @@ import math
 
 import pytest
 
-from adapters import ENGINES
-from harness.friction_trial import FrictionTrial, run_friction
-from harness.physics import FRICTION_MATERIALS, FRICTION_MEDIA
+from suctionbench.adapters import ENGINES
+from suctionbench.harness.physics import FRICTION_MATERIALS, FRICTION_MEDIA
+from suctionbench.harness.trials.friction import FrictionTrial, run_friction
 
 # Measured breakaway / sliding ratios for acrylic in water (Table I: 0.34 / 0.20), defaults,
 # dt = 1 ms, N = 1 N, 1 N/s: mujoco 0.3440 / 0.1966, pybullet 0.3425 / 0.2009,

@@ -7,7 +7,12 @@ import math
 import numpy as np
 import pytest
 
-from harness.geometry import ClosestPoint, inertia_diag, make_body, prism_vertices_2d
+from suctionbench.harness.model.geometry import (
+    ClosestPoint,
+    inertia_diag,
+    make_body,
+    prism_vertices_2d,
+)
 
 
 def _surface_samples(body, n=200_000, seed=0):

@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from harness.hand import HandMechanics, TendonHand
-from harness.hand_model import FINGERS, hand_spec
-from harness.kinematics import ReferenceKinematics
+from suctionbench.harness.model.hand import HandMechanics, TendonHand
+from suctionbench.harness.model.hand_model import FINGERS, hand_spec
+from suctionbench.harness.model.kinematics import ReferenceKinematics
 
 
 @pytest.fixture(scope="module")

@@ -15,7 +15,7 @@ from test_executors import (
     mujoco_trials,
 )
 
-from harness.mcap_log import (
+from suctionbench.harness.logs.mcap import (
     FRAME_TRANSFORMS_SCHEMA,
     SCENE_UPDATE_SCHEMA,
     FrameBuffer,
@@ -25,9 +25,9 @@ from harness.mcap_log import (
     select_recorded,
     urdf_primitives,
 )
-from harness.records import record_key
-from harness.runner import run_records_to_store
-from harness.store import RunStore
+from suctionbench.harness.runs.runner import run_records_to_store
+from suctionbench.harness.runs.store import RunStore
+from suctionbench.harness.trials.records import record_key
 
 
 @pytest.fixture(autouse=True)
@@ -97,7 +97,7 @@ def test_schemas_are_foxglove_well_known():
 
 
 def test_quaternions_from_matrices():
-    from harness.geometry import quat_about_x, quat_to_matrix
+    from suctionbench.harness.model.geometry import quat_about_x, quat_to_matrix
 
     for angle in (0.0, 0.3, 2.0, 3.1):
         q = quat_about_x(angle)
@@ -209,7 +209,7 @@ def test_mcap_log_close_is_idempotent(tmp_path):
 
 
 def test_urdf_collision_primitives():
-    from harness.hand_model import hand_spec
+    from suctionbench.harness.model.hand_model import hand_spec
 
     hand = hand_spec()
     prims = urdf_primitives(hand.urdf_path)
@@ -220,8 +220,8 @@ def test_urdf_collision_primitives():
 
 @pytest.mark.skipif(not _mujoco_works(), reason="the MuJoCo adapter is not available")
 def test_real_mujoco_trials_logged(tmp_path):
-    from harness.runner import acquisition_run_fn
-    from harness.trial import run_acquisition
+    from suctionbench.harness.runs.runner import acquisition_run_fn
+    from suctionbench.harness.trials.acquisition import run_acquisition
 
     records = mujoco_trials()[2:]  # drag_suction: suction forces are logged
     table = run_records_to_store("mj", "h", records, acquisition_run_fn, tmp_path, workers=1,

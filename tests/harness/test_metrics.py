@@ -9,7 +9,12 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from harness.metrics import (
+from suctionbench.harness.physics import (
+    friction_coefficient,
+    pinch_max_pullout,
+    pinch_squeeze_limit,
+)
+from suctionbench.harness.scoring.metrics import (
     disagreement,
     edge_distance_cells,
     engine_spread,
@@ -22,7 +27,6 @@ from harness.metrics import (
     region_iou,
     suction_gain_pct,
 )
-from harness.physics import friction_coefficient, pinch_max_pullout, pinch_squeeze_limit
 
 STEP = 0.01  # 1 cm grid (Sec. IV-B)
 

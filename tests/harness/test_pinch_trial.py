@@ -7,9 +7,9 @@ import math
 import numpy as np
 import pytest
 
-from adapters import ENGINES
-from harness.geometry import ClosestPoint, quat_to_matrix
-from harness.pinch_trial import (
+from suctionbench.adapters import ENGINES
+from suctionbench.harness.model.geometry import ClosestPoint, quat_to_matrix
+from suctionbench.harness.trials.pinch import (
     PinchTrial,
     _pad_frames,
     build_scene,

@@ -11,7 +11,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from harness.physics import (
+from suctionbench.harness.physics import (
     FRICTION_MATERIALS,
     FRICTION_MEDIA,
     friction_coefficient,
@@ -19,7 +19,7 @@ from harness.physics import (
     pinch_squeeze_limit,
     suction_force,
 )
-from harness.report import FIGURES, FIGURES_DIR, REPORT_FILE, write_report
+from suctionbench.harness.scoring.report import FIGURES, FIGURES_DIR, REPORT_FILE, write_report
 
 ENGINES = ("mujoco", "dart")
 STEP = 0.04
@@ -242,7 +242,7 @@ def test_missing_experiments_are_not_run_lines_and_figures_still_written(tmp_pat
 
 
 def test_report_on_a_foreign_directory_raises(tmp_path):
-    from harness.check import RunDirError
+    from suctionbench.harness.scoring.check import RunDirError
 
     with pytest.raises(RunDirError):
         write_report(tmp_path)

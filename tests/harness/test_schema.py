@@ -7,9 +7,11 @@ from pathlib import Path
 
 import pytest
 
-from harness.cli import main
-from harness.experiments import EXPERIMENTS_DIR, PAPER_EXPERIMENTS, expand
-from harness.schema import load_experiment
+from suctionbench.harness.cli import main
+from suctionbench.harness.paths import EXPERIMENTS_DIR
+from suctionbench.harness.runs.catalogue import PAPER_EXPERIMENTS
+from suctionbench.harness.runs.experiments import expand
+from suctionbench.harness.runs.schema import load_experiment
 
 SHIPPED = sorted(EXPERIMENTS_DIR.glob("*.yaml")) + sorted(EXPERIMENTS_DIR.glob("examples/*.yaml"))
 GOOD = (EXPERIMENTS_DIR / "pvc_tube_grid.yaml").read_text()

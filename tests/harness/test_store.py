@@ -14,15 +14,15 @@ import pandas as pd
 import pytest
 from test_executors import FakeTrial, deterministic, fake_records, fake_run
 
-from harness.records import record_key
-from harness.runner import run_records_to_store
-from harness.store import (
+from suctionbench.harness.runs.runner import run_records_to_store
+from suctionbench.harness.runs.store import (
     NONDETERMINISTIC_COLUMNS,
     SCHEMA_VERSION,
     RunFormatError,
     RunStore,
     read_run,
 )
+from suctionbench.harness.trials.records import record_key
 
 HERE = Path(__file__).resolve().parent
 N_KILLED = 24

@@ -7,13 +7,12 @@ import math
 import numpy as np
 import pytest
 
-from adapters import ENGINES
-from harness.geometry import quat_to_matrix
-from harness.physics import Pump, SuctionModel, suction_force
-from harness.suction_curve import (
+from suctionbench.adapters import ENGINES
+from suctionbench.harness.model.geometry import matrix_to_quat, quat_to_matrix
+from suctionbench.harness.physics import Pump, SuctionModel, suction_force
+from suctionbench.harness.trials.suction_curve import (
     SuctionCurveTrial,
     analytic_curve,
-    matrix_to_quat,
     run_suction_curve,
     suction_curve_rows,
 )

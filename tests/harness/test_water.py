@@ -7,10 +7,10 @@ import math
 import numpy as np
 import pytest
 
-from harness.geometry import make_body
-from harness.physics import drag_force
-from harness.scene import BodyState
-from harness.water import ProjectedArea, WaterForces
+from suctionbench.harness.model.geometry import make_body
+from suctionbench.harness.model.scene import BodyState
+from suctionbench.harness.model.water import ProjectedArea, WaterForces
+from suctionbench.harness.physics import drag_force
 
 
 def test_cylinder_area_broadside_and_end_on():
@@ -37,11 +37,12 @@ class _Recorder:
 def test_drag_opposes_velocity_with_eq_1_magnitude():
     tube = make_body("object", "cylinder", {"radius_m": 0.024, "length_m": 0.1}, 0.11)
     water = WaterForces(tube, (), suction=None, drag=True)
-    state = BodyState(np.zeros(3), np.array([1.0, 0, 0, 0]), np.array([0.3, -0.4, 0.0]),
-                      np.zeros(3))
+    state = BodyState(
+        np.zeros(3), np.array([1.0, 0, 0, 0]), np.array([0.3, -0.4, 0.0]), np.zeros(3)
+    )
     adapter = _Recorder()
     water.apply(adapter, state, np.eye(3))
-    (target, force, point, _), = adapter.calls
+    ((target, force, point, _),) = adapter.calls
     assert target == "object"
     expected = drag_force(0.5, 0.048 * 0.1)
     assert np.linalg.norm(force) == pytest.approx(expected, rel=1e-12)

@@ -1,4 +1,4 @@
-"""Public surface of harness.physics (DESIGN.md, "Interfaces users rely on")."""
+"""Public surface of suctionbench.harness.physics (DESIGN.md, "Interfaces users rely on")."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ import inspect
 import numpy as np
 import pytest
 
-import harness.physics as physics
+import suctionbench.harness.physics as physics
 
 SIGNATURES = {
     "bernoulli_force": (

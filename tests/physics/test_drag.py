@@ -9,7 +9,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from harness.physics import CYLINDER_DRAG_COEFFICIENT, WATER_DENSITY_KGM3, drag_force
+from suctionbench.harness.physics import CYLINDER_DRAG_COEFFICIENT, WATER_DENSITY_KGM3, drag_force
 
 pytestmark = pytest.mark.filterwarnings("error")
 

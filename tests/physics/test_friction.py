@@ -7,7 +7,7 @@ import re
 
 import pytest
 
-from harness.physics import (
+from suctionbench.harness.physics import (
     FRICTION_TABLE,
     FrictionEntry,
     friction_coefficient,

@@ -9,7 +9,7 @@ import pytest
 from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from harness.physics import (
+from suctionbench.harness.physics import (
     FRICTION_TABLE,
     critical_angle,
     friction_coefficient,

@@ -9,7 +9,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from harness.physics import (
+from suctionbench.harness.physics import (
     Orifice,
     Pump,
     SuctionModel,

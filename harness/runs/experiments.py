@@ -10,17 +10,9 @@ from __future__ import annotations
 import itertools
 import math
 from dataclasses import dataclass
-from pathlib import Path
-from typing import Any, get_args
+from typing import Any
 
-from harness.claims import Experiment as ClaimExperiment
-from harness.schema import Experiment
-
-REPO_ROOT = Path(__file__).resolve().parents[1]
-EXPERIMENTS_DIR = REPO_ROOT / "experiments"
-# Every experiment the published claims name, except the optional pull-off test (Fig. 12),
-# which needs surface porosity the rigid engines cannot represent.
-PAPER_EXPERIMENTS = tuple(name for name in get_args(ClaimExperiment) if name != "pulloff")
+from suctionbench.harness.runs.schema import Experiment
 
 
 @dataclass(frozen=True)
@@ -37,7 +29,7 @@ class PinchMapPoint:
 
 def run_pinch_map_point(point: PinchMapPoint) -> dict[str, Any]:
     """Max pull-out with and without suction at one point of the map (Fig. 14)."""
-    from harness.physics import critical_angle, pinch_max_pullout
+    from suctionbench.harness.physics import critical_angle, pinch_max_pullout
 
     alpha = math.radians(point.vertex_angle_deg)
     return {
@@ -59,7 +51,7 @@ def _solver(exp: Experiment, engine: str) -> tuple[tuple[str, Any], ...]:
 
 
 def _object_params(exp: Experiment):
-    from harness.trial import ObjectParams
+    from suctionbench.harness.trials.acquisition import ObjectParams
 
     o = exp.object
     if o.shape == "cylinder":
@@ -86,8 +78,8 @@ def _axis(values, default):
 def _acquisition(exp: Experiment, engines: list[str]) -> list:
     from dataclasses import replace
 
-    from harness.physics import Orifice
-    from harness.trial import AcquisitionTrial
+    from suctionbench.harness.physics import Orifice
+    from suctionbench.harness.trials.acquisition import AcquisitionTrial
 
     obj = _object_params(exp)
     grid = exp.sweep.grid
@@ -141,8 +133,8 @@ def _acquisition(exp: Experiment, engines: list[str]) -> list:
 
 
 def _suction_curve(exp: Experiment, engines: list[str]) -> list:
-    from harness.physics import Orifice
-    from harness.suction_curve import SuctionCurveTrial
+    from suctionbench.harness.physics import Orifice
+    from suctionbench.harness.trials.suction_curve import SuctionCurveTrial
 
     orifice = Orifice.from_area(exp.orifice.area_mm2 * 1e-6, exp.orifice.pad_width_m)
     return [
@@ -163,7 +155,7 @@ def _suction_curve(exp: Experiment, engines: list[str]) -> list:
 
 
 def _friction(exp: Experiment, engines: list[str]) -> list:
-    from harness.friction_trial import FrictionTrial
+    from suctionbench.harness.trials.friction import FrictionTrial
 
     return [
         FrictionTrial(
@@ -186,8 +178,8 @@ def _friction(exp: Experiment, engines: list[str]) -> list:
 
 
 def _pinch(exp: Experiment, engines: list[str]) -> list:
-    from harness.physics import Orifice
-    from harness.pinch_trial import PinchTrial
+    from suctionbench.harness.physics import Orifice
+    from suctionbench.harness.trials.pinch import PinchTrial
 
     o = exp.object
     orifice = Orifice.from_area(exp.orifice.area_mm2 * 1e-6, exp.orifice.pad_width_m)
@@ -255,25 +247,25 @@ def expand(exp: Experiment, engines: list[str] | None = None) -> list:
 
 def run_record(record, want_frames: bool = False) -> tuple[dict[str, Any], Any]:
     """Run one record of any kind; returns (row, recorded frames or None)."""
-    from harness.trial import AcquisitionTrial
+    from suctionbench.harness.trials.acquisition import AcquisitionTrial
 
     if isinstance(record, AcquisitionTrial):
-        from harness.runner import acquisition_run_fn
+        from suctionbench.harness.runs.runner import acquisition_run_fn
 
         return acquisition_run_fn(record, want_frames)
     if isinstance(record, PinchMapPoint):
         return run_pinch_map_point(record), None
     kind = type(record).__name__
     if kind == "SuctionCurveTrial":
-        from harness.suction_curve import run_suction_curve
+        from suctionbench.harness.trials.suction_curve import run_suction_curve
 
         return run_suction_curve(record).to_dict(), None
     if kind == "FrictionTrial":
-        from harness.friction_trial import run_friction
+        from suctionbench.harness.trials.friction import run_friction
 
         return run_friction(record).to_dict(), None
     if kind == "PinchTrial":
-        from harness.pinch_trial import run_pinch
+        from suctionbench.harness.trials.pinch import run_pinch
 
         return run_pinch(record).to_dict(), None
     raise TypeError(f"no runner for {kind}")

@@ -1,7 +1,7 @@
 """Stable keys and flat table columns for trial records and their results.
 
-A trial record is any frozen dataclass (`harness.trial.AcquisitionTrial` or another kind): pure
-data, hashable, the same on every machine. This module turns one into
+A trial record is any frozen dataclass (`harness.trials.acquisition.AcquisitionTrial` or another
+kind): pure data, hashable, the same on every machine. This module turns one into
 
 * a key (`record_key`): sha256 of its canonical JSON and its class name, so that the store can
   tell which trials are done whatever the order, executor or machine;

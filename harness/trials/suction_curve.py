@@ -2,7 +2,8 @@
 
 Stuart et al., T-RO 2019, Sec. III-B and Fig. 5: the fingertip suction force of eq. (5) as a
 function of the gap between the orifice and a flat object. The harness computes that force once
-(`harness.water.WaterForces`, the same code as the acquisition trials of Sec. IV) and hands it to
+(`harness.model.water.WaterForces`, the same code as the acquisition trials of Sec. IV) and hands
+it to
 the engine through `apply_force`; this trial checks that the engine really applies it.
 
 Scene: the RSRX hand with straight fingers (every joint at 0, set with `set_joint_state`) and a
@@ -29,11 +30,17 @@ from typing import Any
 
 import numpy as np
 
-from harness.geometry import make_body, quat_to_matrix
-from harness.hand_model import hand_spec
-from harness.physics import Orifice, Pump, SuctionModel, bernoulli_force, transition_distance
-from harness.scene import PairFriction, Scene
-from harness.water import WaterForces
+from suctionbench.harness.model.geometry import make_body, matrix_to_quat, quat_to_matrix
+from suctionbench.harness.model.hand_model import hand_spec
+from suctionbench.harness.model.scene import PairFriction, Scene
+from suctionbench.harness.model.water import WaterForces
+from suctionbench.harness.physics import (
+    Orifice,
+    Pump,
+    SuctionModel,
+    bernoulli_force,
+    transition_distance,
+)
 
 OUTCOMES = ("ok", "diverged")
 MEASURED_FRAME = "left_rear_orifice"
@@ -155,36 +162,13 @@ def analytic_curve(gap_m: np.ndarray, model: SuctionModel) -> AnalyticCurve:
     )
 
 
-def matrix_to_quat(rotation: np.ndarray) -> tuple[float, float, float, float]:
-    """Unit quaternion (w, x, y, z) of a rotation matrix (Shepperd's method, any rotation)."""
-    r = np.asarray(rotation, dtype=float)
-    trace = r[0, 0] + r[1, 1] + r[2, 2]
-    if trace > 0.0:
-        s = 2.0 * math.sqrt(1.0 + trace)
-        q = (0.25 * s, (r[2, 1] - r[1, 2]) / s, (r[0, 2] - r[2, 0]) / s, (r[1, 0] - r[0, 1]) / s)
-    elif r[0, 0] > r[1, 1] and r[0, 0] > r[2, 2]:
-        s = 2.0 * math.sqrt(1.0 + r[0, 0] - r[1, 1] - r[2, 2])
-        q = ((r[2, 1] - r[1, 2]) / s, 0.25 * s, (r[0, 1] + r[1, 0]) / s, (r[0, 2] + r[2, 0]) / s)
-    elif r[1, 1] > r[2, 2]:
-        s = 2.0 * math.sqrt(1.0 + r[1, 1] - r[0, 0] - r[2, 2])
-        q = ((r[0, 2] - r[2, 0]) / s, (r[0, 1] + r[1, 0]) / s, 0.25 * s, (r[1, 2] + r[2, 1]) / s)
-    else:
-        s = 2.0 * math.sqrt(1.0 + r[2, 2] - r[0, 0] - r[1, 1])
-        q = ((r[1, 0] - r[0, 1]) / s, (r[0, 2] + r[2, 0]) / s, (r[1, 2] + r[2, 1]) / s, 0.25 * s)
-    q = np.asarray(q)
-    q = q / np.linalg.norm(q)
-    if q[0] < 0.0:
-        q = -q
-    return tuple(float(x) for x in q)
-
-
 def build_scene(trial: SuctionCurveTrial) -> Scene:
     """The hand with straight fingers and the plate `gap_m` in front of the left rear orifice.
 
-    The orifice pose at q = 0 comes from Pinocchio (`harness.kinematics.ReferenceKinematics`),
+    The orifice pose at q = 0 comes from Pinocchio (`harness.model.kinematics.ReferenceKinematics`),
     the reference every adapter is tested against.
     """
-    from harness.kinematics import ReferenceKinematics
+    from suctionbench.harness.model.kinematics import ReferenceKinematics
 
     hand = hand_spec()
     frames = ReferenceKinematics(hand.urdf_path).frame_poses({}, (MEASURED_FRAME,))
@@ -227,7 +211,7 @@ def run_suction_curve(trial: SuctionCurveTrial) -> SuctionCurveResult:
 
     Never raises for a simulation that blows up: the outcome is then `diverged`.
     """
-    from adapters import make_adapter
+    from suctionbench.adapters import make_adapter
 
     wall_start = time.perf_counter()
     model = trial.suction_model()
@@ -300,7 +284,6 @@ __all__ = [
     "SuctionCurveTrial",
     "analytic_curve",
     "build_scene",
-    "matrix_to_quat",
     "run_suction_curve",
     "suction_curve_rows",
 ]

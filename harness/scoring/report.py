@@ -1,6 +1,6 @@
 """The report of a run: ``report.md`` and one PNG per paper figure, in the run directory.
 
-`write_report(run_dir)` scores the run (`harness.check.check_run`) and writes
+`write_report(run_dir)` scores the run (`harness.scoring.check.check_run`) and writes
 
 - ``figures/fig05_suction_force.png``: eq. (5)'s curve (Fig. 5) and the force each engine
   applied at each gap;
@@ -38,18 +38,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.colors import ListedColormap
 from matplotlib.figure import Figure
 
-from harness.check import CheckReport, RunData, check_run
-from harness.claims import PublishedResults, load_published
-from harness.metrics import (
-    disagreement,
-    metric_key,
-    pump_gain_table,
-    region_cells,
-    slice_rows,
-    suction_inputs,
-    two_finger_cells,
-)
-from harness.physics import (
+from suctionbench.harness.physics import (
     FRICTION_MATERIALS,
     FRICTION_MEDIA,
     FRICTION_STATES,
@@ -60,6 +49,17 @@ from harness.physics import (
     pinch_squeeze_limit,
     suction_force,
     transition_distance,
+)
+from suctionbench.harness.scoring.check import CheckReport, RunData, check_run
+from suctionbench.harness.scoring.claims import PublishedResults, load_published
+from suctionbench.harness.scoring.metrics import (
+    disagreement,
+    metric_key,
+    pump_gain_table,
+    region_cells,
+    slice_rows,
+    suction_inputs,
+    two_finger_cells,
 )
 
 __all__ = ["FIGURES", "REPORT_FILE", "FIGURES_DIR", "write_report"]
@@ -1024,16 +1024,17 @@ def write_report(
     """Writes ``report.md`` and ``figures/*.png`` into the run directory (module docstring).
 
     Args:
-        run_dir: A reproduce run or a single-experiment run (`harness.check`).
+        run_dir: A reproduce run or a single-experiment run (`harness.scoring.check`).
         published: The claims; default ``results/published/stuart2019.yaml``.
         baselines_dir: Also compare with the baseline of the run's profile there.
-        report: A `harness.check.CheckReport` already computed for this run (saves a rescore).
+        report: A `harness.scoring.check.CheckReport` already computed for this run (saves a
+        rescore).
 
     Returns:
         The path of ``report.md``.
 
     Raises:
-        harness.check.RunDirError: The directory is not a run directory.
+        suctionbench.harness.scoring.check.RunDirError: The directory is not a run directory.
     """
     published = published or load_published()
     if report is None:

@@ -15,9 +15,9 @@ import xml.etree.ElementTree as ET
 from functools import lru_cache
 from pathlib import Path
 
-from harness.scene import HandSpec
+from suctionbench.harness.model.scene import HandSpec
+from suctionbench.harness.paths import HAND_DIR
 
-HAND_DIR = Path(__file__).resolve().parents[1] / "hand_description"
 XACRO_PATH = HAND_DIR / "rsrx_hand.urdf.xacro"
 BUILD_DIR = HAND_DIR / "build"
 FINGERS = ("left_rear", "left_front", "right_rear", "right_front")

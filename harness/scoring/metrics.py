@@ -1,14 +1,15 @@
 """The paper's quantities, computed from the trial tables (`trials.parquet`) of each experiment.
 
 Pure functions on pandas DataFrames, one per quantity of Stuart et al., IEEE T-RO 2019, plus
-`experiment_metrics`, which computes every metric of `harness.claims.METRICS` that a table
+`experiment_metrics`, which computes every metric of `harness.scoring.claims.METRICS` that a table
 supports, per engine, and `disagreement`, which says how much the engines disagree (what none
 of the paper's anchors reports).
 
 Conventions:
 
 - Grasp regions (Sec. IV, Figs. 7-11). A grid cell is in the region when at least half of its
-  trials succeeded (``success``: power or two-finger grasp, `harness.trial.SUCCESS`); with one
+  trials succeeded (``success``: power or two-finger grasp, `harness.trials.acquisition.SUCCESS`);
+  with one
   seed per cell that is simply a successful trial. Region area = cell area x cells in the
   region, where a mirrored experiment (``mirror_x``: only x >= 0 simulated) counts a cell at
   x > 0 twice and a cell at x = 0 once. The grid step is never inferred from the data: pass the
@@ -17,7 +18,7 @@ Conventions:
   grasp region area by 34%"). Two empty regions give 0 % ("no change", Sec. IV-B at 10 kg); an
   empty baseline with a non-empty region gives ``inf``.
 - Metrics named ``*_vs_<x>`` are series, lists of ``(x, value)`` sorted by x;
-  `reduce_series` reduces one to the scalar a trend claim scores (`harness.claims`).
+  `reduce_series` reduces one to the scalar a trend claim scores (`harness.scoring.claims`).
 - Metrics that depend on a claim's ``condition`` (Table I's material and medium, Fig. 14's μ)
   are keyed ``metric_key(metric, condition)``, e.g. ``mu_static{material=acrylic,medium=air}``.
 - A metric a table cannot support (a column or a sweep point missing) is absent from the
@@ -36,7 +37,7 @@ from typing import Any
 import numpy as np
 import pandas as pd
 
-from harness.physics import (
+from suctionbench.harness.physics import (
     CYLINDER_DRAG_COEFFICIENT,
     WATER_DENSITY_KGM3,
     Orifice,
@@ -94,7 +95,9 @@ ACQUISITION_EXPERIMENTS = ("pvc_tube_grid", "mass_sweep", "pump_sweep", "tilt_5d
 WATER_VISCOSITY_PAS = 1.0e-3
 """Dynamic viscosity of water at about 20 °C [Pa s], for the Reynolds number (Sec. III-A)."""
 
-_DECIMALS = 9  # coordinates are rounded to 1e-9 m (as `harness.schema.Range.values` does)
+_DECIMALS = (
+    9  # coordinates are rounded to 1e-9 m (as `harness.runs.schema.Range.values` does)
+)
 _SUCCESS_OUTCOMES = frozenset({"power_grasp", "two_finger_grasp"})
 _RAY_ANGLES_DEG = (12.0, 30.0)  # Sec. IV-A, Fig. 7
 _DEFAULT_GAIN_THRESHOLD_PCT = 10.0  # "no notable effect" (stuart2019.yaml, mass_sweep)
@@ -107,7 +110,7 @@ def metric_key(metric: str, condition: Mapping[str, Any] | None = None) -> str:
     """The key of a metric taken on one slice of an experiment's results.
 
     Args:
-        metric: A metric name of `harness.claims.METRICS`.
+        metric: A metric name of `harness.scoring.claims.METRICS`.
         condition: The claim's ``condition`` (e.g. ``{material: acrylic, medium: air}``), or
             None.
 
@@ -499,7 +502,8 @@ def edge_distance_cells(
 
 
 def reduce_series(series: Sequence[tuple[float, float]], direction: str) -> float | None:
-    """The scalar a trend claim scores for a ``*_vs_<x>`` series (`harness.claims` docstring).
+    """The scalar a trend claim scores for a ``*_vs_<x>`` series (`harness.scoring.claims`
+    docstring).
 
     Args:
         series: ``(x, value)`` pairs (any order; sorted by x here).
@@ -632,7 +636,8 @@ def _closing_time_s(df: pd.DataFrame) -> float | None:
     """Median tendon closing time of the trials where the hand closed empty (Sec. IV-A).
 
     Those are the trials that ended without the object in the hand (``missed`` or
-    ``pushed_away``): no object stopped the tendons, so `harness.trial`'s closing time (every
+    ``pushed_away``): no object stopped the tendons, so `harness.trials.acquisition`'s closing time
+    (every
     tendon at 95 % of its final excursion) is the empty hand's.
     """
     if "closing_time_s" not in df.columns:
@@ -971,7 +976,7 @@ def _suction_curve_metrics(df: pd.DataFrame, params: Mapping[str, Any]) -> Metri
     the engine applied and the force the harness handed it, over F_max (Sec. IV-A: every
     engine must apply the shared eq. 5 force). The reference is the harness's intended force
     when the table has it (``rel_error`` x ``intended_force_n`` is the norm of the vector
-    difference, `harness.suction_curve`), else ``intended_force_n``, else ``model_force_n``
+    difference, `harness.trials.suction_curve`), else ``intended_force_n``, else ``model_force_n``
     (eq. 5 for one orifice). A non-finite force gives NaN, which fails.
     """
     out = suction_model_metrics(params)
@@ -1106,7 +1111,7 @@ def squeeze_limit_rmse_n(
     Over the vertex angles above ``α_c = atan(mu)`` (where the limit
     ``F_s sin α / (sin α - μ cos α)`` of Fig. 15, the F_sc = 0 case, is finite): the RMS uses
     the trials that were ejected (``ejected``, or ``ejected_initial`` with the squeeze the
-    trial recorded for it, 0 N in `harness.pinch_trial`: far below the limit, as it should
+    trial recorded for it, 0 N in `harness.trials.pinch`: far below the limit, as it should
     count), squeeze = ``max_squeeze_n``; the fraction counts a held trial as at or above the
     prediction (it was never ejected).
 
@@ -1140,7 +1145,7 @@ def _pinch_metrics(df: pd.DataFrame, params: Mapping[str, Any]) -> Metrics:
     """triangle_pinch (Sec. V-B, Figs. 13, 15) metrics of one engine.
 
     The limit angles of the claims are those held at full squeeze (`limit_angle_deg`, as
-    `harness.claims.METRICS` defines them); ``initial_limit_angle_*_deg`` (extra) are the
+    `harness.scoring.claims.METRICS` defines them); ``initial_limit_angle_*_deg`` (extra) are the
     largest angles that survived the initial ≈1 N squeeze (`initial_limit_angle_deg`).
 
     The predictions use Table I's μ of ``params["material"]`` (default acrylic) under suction
@@ -1275,7 +1280,7 @@ def claim_conditions(claims: Iterable[Any]) -> dict[str, list[tuple[str, dict[st
     """The ``(metric, condition)`` pairs the claims take, per experiment.
 
     Args:
-        claims: `harness.claims.Claim` objects (anything with ``experiment``, ``metric``,
+        claims: `harness.scoring.claims.Claim` objects (anything with ``experiment``, ``metric``,
             ``other_metric`` and ``condition``).
 
     Returns:
@@ -1305,7 +1310,7 @@ def experiment_metrics(
     params: Mapping[str, Any] | None = None,
     conditions: Sequence[tuple[str, Mapping[str, Any]]] | None = None,
 ) -> dict[str, Metrics]:
-    """Every metric of `harness.claims.METRICS[name]` the table supports, per engine.
+    """Every metric of `harness.scoring.claims.METRICS[name]` the table supports, per engine.
 
     Args:
         name: The experiment (e.g. ``pvc_tube_grid``). A name the paper does not have, whose

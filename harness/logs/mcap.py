@@ -2,7 +2,7 @@
 
 Written with the plain `mcap` writer, JSON message encoding, and Foxglove's well-known schemas
 (`foxglove.FrameTransforms`, `foxglove.SceneUpdate`, jsonschema encoding, names exact). Each
-recorded trial, with key `<key>` (`harness.records.record_key`), has the channels
+recorded trial, with key `<key>` (`harness.trials.records.record_key`), has the channels
 
     /trial/<key>/tf        foxglove.FrameTransforms: world -> every hand link, world -> object
     /trial/<key>/scene     foxglove.SceneUpdate at t = 0: the hand's collision primitives (from
@@ -17,7 +17,8 @@ names (toggle a trial's topics in the 3D panel to see it alone). Log times are s
 so every trial of a file starts at 0.
 
 Samples are taken every 20 ms of simulated time by a `FrameBuffer` (the recorder that
-`harness.trial.run_acquisition` calls each step); it keeps plain lists, so workers return it
+`harness.trials.acquisition.run_acquisition` calls each step); it keeps plain lists, so workers
+return it
 pickled and only the main process writes the file.
 
 The file is always valid: `McapLog` writes to a temporary file next to its path and moves it into
@@ -45,7 +46,7 @@ from typing import Any
 
 import numpy as np
 
-from harness.records import record_columns, record_key, to_jsonable
+from suctionbench.harness.trials.records import record_columns, record_key, to_jsonable
 
 SAMPLE_PERIOD_S = 0.02
 RECORD_MODES = ("default", "all", "failures", "none")
@@ -427,7 +428,8 @@ def urdf_primitives(urdf_path: str | Path) -> dict[str, list[dict[str, Any]]]:
 
 
 def body_primitives(body) -> list[dict[str, Any]]:
-    """The primitives of a `harness.scene.BodySpec`, in its body (COM) frame, as plain dicts."""
+    """The primitives of a `harness.model.scene.BodySpec`, in its body (COM) frame, as plain
+    dicts."""
     prims = []
     for p in body.primitives:
         if p.kind == "box":
@@ -568,7 +570,7 @@ class FrameBuffer:
 
 
 def _finger_name(link: str) -> str:
-    from harness.hand_model import FINGERS
+    from suctionbench.harness.model.hand_model import FINGERS
 
     for finger in FINGERS:
         if link.startswith(finger + "_"):
@@ -870,7 +872,7 @@ class TrialRecorder(FrameBuffer):
     @classmethod
     def for_single_trial(cls, path: str | Path, trial) -> TrialRecorder:
         """A recorder for one `AcquisitionTrial` (its scene rebuilt with `build_scene`)."""
-        from harness.trial import build_scene
+        from suctionbench.harness.trials.acquisition import build_scene
 
         scene, _hand = build_scene(trial)
         return cls(path, trial, scene_description(scene))

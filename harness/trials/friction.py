@@ -42,10 +42,15 @@ from typing import Any
 
 import numpy as np
 
-from harness.divergence import blew_up
-from harness.geometry import make_body
-from harness.physics import FRICTION_MATERIALS, FRICTION_MEDIA, Pump, friction_coefficient
-from harness.scene import PairFriction, Scene
+from suctionbench.harness.model.geometry import make_body
+from suctionbench.harness.model.scene import PairFriction, Scene
+from suctionbench.harness.physics import (
+    FRICTION_MATERIALS,
+    FRICTION_MEDIA,
+    Pump,
+    friction_coefficient,
+)
+from suctionbench.harness.trials.divergence import blew_up
 
 OUTCOMES = ("slid", "no_slip", "diverged")
 
@@ -180,7 +185,7 @@ def _crossing(prev: float, cur: float, threshold: float) -> float:
 
 def run_friction(trial: FrictionTrial) -> FrictionResult:
     """Run one friction test; never raises for a simulation that blows up (`diverged`)."""
-    from adapters import make_adapter
+    from suctionbench.adapters import make_adapter
 
     wall_start = time.perf_counter()
     scene = build_scene(trial)

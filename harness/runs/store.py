@@ -5,7 +5,7 @@ Layout of a run directory (`results/runs/<name>/` or `--out`):
     parts/<experiment_hash>/<record_key>.parquet   one row per finished trial, written atomically
     trials.parquet                                 the table: current-hash parts by trial order
     run.json                                       what produced it (schema version 1)
-    log.mcap                                       recorded trials (`harness.mcap_log`)
+    log.mcap                                       recorded trials (`harness.logs.mcap`)
 
 Every file is written to a temporary file in its own directory, fsynced and `os.replace`d, so a
 run killed at any moment (even `kill -9`) leaves only complete files; running it again skips the
@@ -39,7 +39,13 @@ from typing import Any
 import pyarrow as pa
 import pyarrow.parquet as pq
 
-from harness.records import record_columns, record_key, result_columns, to_jsonable
+from suctionbench.harness.paths import REPO_DIR
+from suctionbench.harness.trials.records import (
+    record_columns,
+    record_key,
+    result_columns,
+    to_jsonable,
+)
 
 SCHEMA_VERSION = 1
 NONDETERMINISTIC_COLUMNS = ("wall_time_s",)
@@ -51,7 +57,6 @@ PARTS_DIR = "parts"
 KEY_COLUMNS = ("trial_key", "trial_order")
 PART_SUFFIX = ".parquet"
 ERROR_SUFFIX = ".error.parquet"
-REPO_DIR = Path(__file__).resolve().parents[1]
 GIT_ENV = "SUCTIONBENCH_GIT"
 """Set to `0` to skip the git lookup for `run.json` (commit and dirty become null)."""
 

@@ -17,7 +17,8 @@ from typing import Annotated, Any, Literal
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
-from adapters import ENGINES
+from suctionbench.adapters import ENGINES
+from suctionbench.harness.runs.catalogue import published_claim_ids
 
 SCHEMA_VERSION = 1
 PROFILES = ("quick", "paper", "ci")
@@ -232,9 +233,7 @@ class Experiment(_Strict):
     @field_validator("claims")
     @classmethod
     def _known_claims(cls, claims: list[str]) -> list[str]:
-        from harness.claims import load_published
-
-        known = {claim.id for claim in load_published().claims}
+        known = published_claim_ids()
         for claim in claims:
             if claim not in known:
                 raise ValueError(f"unknown claim {claim!r} (not in {PUBLISHED_NAME})")
@@ -321,8 +320,14 @@ def load_experiment(path: str | Path, profile: str | None = None) -> Experiment:
     if profile is not None:
         if profile not in PROFILES:
             raise ExperimentError(
-                [(str(path), None, "profile", f"unknown profile {profile!r}; valid: "
-                  + ", ".join(PROFILES))]
+                [
+                    (
+                        str(path),
+                        None,
+                        "profile",
+                        f"unknown profile {profile!r}; valid: " + ", ".join(PROFILES),
+                    )
+                ]
             )
         override = data.get("profiles", {}).get(profile, {})
         merged = _deep_merge(data, override)

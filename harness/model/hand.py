@@ -23,8 +23,8 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from harness.hand_model import FINGERS, HAND_DIR
-from harness.scene import HandSpec
+from suctionbench.harness.model.hand_model import FINGERS, HAND_DIR
+from suctionbench.harness.model.scene import HandSpec
 
 MECHANICS_PATH = HAND_DIR / "mechanics.yaml"
 
@@ -70,7 +70,7 @@ def max_tension_n(urdf_path: str, mechanics: HandMechanics) -> float:
     The pad force is linear in T (f = a T - b, springs at their preload), so two evaluations
     of the Pinocchio reference give the cap exactly.
     """
-    from harness.kinematics import ReferenceKinematics
+    from suctionbench.harness.model.kinematics import ReferenceKinematics
 
     kin = ReferenceKinematics(urdf_path)
     finger = FINGERS[0]

@@ -5,7 +5,7 @@ computed from harness geometry only and reach the engine through `apply_force`, 
 engines see identical hydrodynamic forces for identical states.
 
 Suction (Sec. IV-A): from each orifice centre to the closest point of the object's surface,
-the analytic gap `harness.geometry.ClosestPoint` gives. The force of eq. (5) pulls the object
+the analytic gap `harness.model.geometry.ClosestPoint` gives. The force of eq. (5) pulls the object
 at that point towards the orifice, and pulls the distal phalanx equally and oppositely at the
 orifice. Suction behind the pad is ignored: the orifice opens on the pad's front face only, so
 a closest point with a negative component along the pad normal (the object behind or beside
@@ -23,9 +23,9 @@ import math
 
 import numpy as np
 
-from harness.geometry import ClosestPoint
-from harness.physics import CYLINDER_DRAG_COEFFICIENT, WATER_DENSITY_KGM3, SuctionModel
-from harness.scene import BodySpec, BodyState
+from suctionbench.harness.model.geometry import ClosestPoint
+from suctionbench.harness.model.scene import BodySpec, BodyState
+from suctionbench.harness.physics import CYLINDER_DRAG_COEFFICIENT, WATER_DENSITY_KGM3, SuctionModel
 
 
 class ProjectedArea:
@@ -49,7 +49,7 @@ class ProjectedArea:
             hx, hy, hz = d("half_extents_m")
             self._faces = (4.0 * hy * hz, 4.0 * hx * hz, 4.0 * hx * hy)
         elif body.shape == "prism":
-            from harness.geometry import prism_vertices_2d
+            from suctionbench.harness.model.geometry import prism_vertices_2d
 
             corners = prism_vertices_2d(d("vertex_angle_rad"), d("side_length_m"))
             wx, wy = np.ptp(corners, axis=0).tolist()

@@ -36,10 +36,13 @@ from collections import Counter
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Annotated, Literal, get_args
+from typing import Annotated, Literal
 
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, StringConstraints, model_validator
+
+from suctionbench.harness.paths import PUBLISHED_PATH
+from suctionbench.harness.runs.catalogue import EXPERIMENT_NAMES, ExperimentName
 
 __all__ = [
     "DEFAULT_PATH",
@@ -53,19 +56,9 @@ __all__ = [
     "load_published",
 ]
 
-DEFAULT_PATH: Path = Path(__file__).resolve().parents[1] / "results/published/stuart2019.yaml"
+DEFAULT_PATH: Path = PUBLISHED_PATH
 
-Experiment = Literal[
-    "suction_force_curve",
-    "pvc_tube_grid",
-    "mass_sweep",
-    "pump_sweep",
-    "tilt_5deg",
-    "triangle_pinch",
-    "pinch_map",
-    "friction_table",
-    "pulloff",
-]
+Experiment = ExperimentName
 Kind = Literal["value", "threshold", "trend", "ordering", "range"]
 Op = Literal["<=", ">=", "<", ">"]
 Direction = Literal[
@@ -79,7 +72,7 @@ Direction = Literal[
 ]
 VerdictName = Literal["pass", "fail", "not_run"]
 
-EXPERIMENTS: tuple[str, ...] = get_args(Experiment)
+EXPERIMENTS: tuple[str, ...] = EXPERIMENT_NAMES
 
 # The metric vocabulary: experiment -> metric -> meaning. A claim can only name a metric (and an
 # ordering's other_metric) of its own experiment. Keep this in sync with load_published's

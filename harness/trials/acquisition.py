@@ -27,13 +27,13 @@ from typing import Any
 
 import numpy as np
 
-from harness.divergence import blew_up
-from harness.geometry import make_body, quat_about_x, quat_to_matrix
-from harness.hand import HandMechanics, TendonHand
-from harness.hand_model import FINGERS, hand_spec
-from harness.physics import Orifice, Pump, SuctionModel, friction_coefficient
-from harness.scene import PairFriction, Scene
-from harness.water import WaterForces
+from suctionbench.harness.model.geometry import make_body, quat_about_x, quat_to_matrix
+from suctionbench.harness.model.hand import HandMechanics, TendonHand
+from suctionbench.harness.model.hand_model import FINGERS, hand_spec
+from suctionbench.harness.model.scene import PairFriction, Scene
+from suctionbench.harness.model.water import WaterForces
+from suctionbench.harness.physics import Orifice, Pump, SuctionModel, friction_coefficient
+from suctionbench.harness.trials.divergence import blew_up
 
 CONDITIONS = ("no_hydro", "drag", "drag_suction")
 OUTCOMES = ("power_grasp", "two_finger_grasp", "pinch", "pushed_away", "missed", "diverged")
@@ -197,8 +197,8 @@ def classify(
 class HarnessHooks:
     """Everything the harness does in one step before `adapter.step()`, for every engine.
 
-    Joint state -> tendon and spring torques (`harness.hand`); object state -> drag and
-    suction (`harness.water`); optionally the Table I friction rise while an orifice is
+    Joint state -> tendon and spring torques (`harness.model.hand`); object state -> drag and
+    suction (`harness.model.water`); optionally the Table I friction rise while an orifice is
     blocked. `bench/step_overhead.py` times exactly this against bare stepping.
     """
 
@@ -251,7 +251,7 @@ class HarnessHooks:
 
 def prepare(trial: AcquisitionTrial):
     """Build the engine for a trial, open the hand, and make its per-step hooks."""
-    from adapters import make_adapter
+    from suctionbench.adapters import make_adapter
 
     scene, hand = build_scene(trial)
     adapter = make_adapter(trial.engine, dict(trial.solver) or None)

@@ -12,7 +12,8 @@ A run directory is either
 Anything else is not a run directory (`RunDirError`: exit 2, one line).
 
 Each claim gives one row per engine (`CheckRow`): published value, simulated value, error
-(value claims) or signed margin (the other kinds, `harness.claims.evaluate_claim`), tolerance,
+(value claims) or signed margin (the other kinds, `harness.scoring.claims.evaluate_claim`),
+tolerance,
 verdict (pass, fail, not_run), whether a model parameter was calibrated on the claim, whether
 it is required. The exit code is 1 when a required row fails, else 0; ``not_run`` does not
 fail (a profile whose sweep cannot resolve a claim says so in the rows).
@@ -41,8 +42,15 @@ from typing import Any, TextIO
 
 import pandas as pd
 
-from harness.claims import EXPERIMENTS, Claim, PublishedResults, evaluate_claim, load_published
-from harness.metrics import (
+from suctionbench.harness.paths import BASELINES_DIR, EXPERIMENTS_DIR
+from suctionbench.harness.scoring.claims import (
+    EXPERIMENTS,
+    Claim,
+    PublishedResults,
+    evaluate_claim,
+    load_published,
+)
+from suctionbench.harness.scoring.metrics import (
     claim_conditions,
     experiment_metrics,
     metric_key,
@@ -72,9 +80,7 @@ __all__ = [
     "write_baseline",
 ]
 
-REPO_DIR = Path(__file__).resolve().parents[1]
-DEFAULT_BASELINES_DIR = REPO_DIR / "results" / "baselines"
-EXPERIMENTS_DIR = REPO_DIR / "experiments"
+DEFAULT_BASELINES_DIR = BASELINES_DIR
 RUN_FILE = "run.json"
 TRIALS_FILE = "trials.parquet"
 SCHEMA_VERSION = 1
@@ -170,7 +176,7 @@ def resolve_params(
 
     The experiment as the run recorded it (``metadata.experiment`` of its ``run.json``), else
     its YAML (``experiments/<name>.yaml`` at ``profile``), gives the grid step, mirroring,
-    pump, orifice, object and engines (`harness.experiments.experiment_params` plus those);
+    pump, orifice, object and engines (`harness.runs.experiments.experiment_params` plus those);
     ``params`` recorded in the experiment's ``run.json`` (top level or under ``metadata``)
     override it; the grid (``grid_step_m``, ``grid_step_y_m``, ``mirror_x``)
     is taken whole from ``params`` when it names any of them, never mixed with the YAML's.
@@ -190,7 +196,7 @@ def resolve_params(
     spec = meta.get("experiment")
     if isinstance(spec, dict):
         try:
-            from harness.schema import Experiment
+            from suctionbench.harness.runs.schema import Experiment
 
             params.update(_params_from_experiment(Experiment.model_validate(spec)))
             sources.append("run.json experiment")
@@ -198,7 +204,7 @@ def resolve_params(
             spec = None
     if not isinstance(spec, dict) and path.is_file():
         try:
-            from harness.schema import load_experiment
+            from suctionbench.harness.runs.schema import load_experiment
 
             exp = load_experiment(path, profile)
             params.update(_params_from_experiment(exp))
@@ -216,10 +222,10 @@ def resolve_params(
 
 
 def _params_from_experiment(exp: Any) -> dict[str, Any]:
-    """The metric params of a validated `harness.schema.Experiment`."""
+    """The metric params of a validated `harness.runs.schema.Experiment`."""
     params: dict[str, Any] = {}
     try:
-        from harness.experiments import experiment_params
+        from suctionbench.harness.runs.experiments import experiment_params
 
         params.update(experiment_params(exp))
     except ImportError:  # pragma: no cover - the module is part of the harness
@@ -355,7 +361,7 @@ class CheckRow:
         claim: The claim id, or ``baseline.<experiment>.<metric>``.
         engine: The engine (``analytic`` for the pinch map).
         experiment: The claim's experiment.
-        metric: The metric scored (with its condition, `harness.metrics.metric_key`).
+        metric: The metric scored (with its condition, `harness.scoring.metrics.metric_key`).
         published: The published reference (value, bound, or the other metric of an
             ordering; the accepted value of a baseline row); None for trends and ranges.
         simulated: The engine's value, None when not run.
@@ -404,7 +410,8 @@ class CheckReport:
     Attributes:
         run: The loaded run.
         rows: Claim rows (published order, then engine), then baseline rows.
-        metrics: Experiment -> engine -> metric -> value (`harness.metrics.experiment_metrics`).
+        metrics: Experiment -> engine -> metric -> value
+        (`harness.scoring.metrics.experiment_metrics`).
         errors: Experiment -> why its metrics could not be computed.
         baseline: The baseline file compared with, or None.
         notes: Run-level notes (baseline missing, another version, ...).
@@ -468,7 +475,8 @@ def score_claim(claim: Claim, engine: str, metrics: Mapping[str, Any] | None) ->
     Args:
         claim: The claim.
         engine: The engine.
-        metrics: The engine's metrics (`harness.metrics.experiment_metrics`), or None when the
+        metrics: The engine's metrics (`harness.scoring.metrics.experiment_metrics`), or None when
+        the
             engine has no trials.
 
     Returns:
@@ -963,7 +971,8 @@ def run_check(
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """``python -m harness.check RUN_DIR [--json] [--ci-only] [--no-baseline] [--accept]``.
+    """``python -m suctionbench.harness.scoring.check RUN_DIR [--json] [--ci-only] [--no-baseline]
+    [--accept]``.
 
     ``--accept`` writes the run's numbers as the baseline of its profile
     (``results/baselines/<profile>.json``, or ``--baseline-file``) instead of checking.
@@ -971,7 +980,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     import argparse
 
     parser = argparse.ArgumentParser(
-        prog="python -m harness.check", description=__doc__.split("\n")[0]
+        prog="python -m suctionbench.harness.scoring.check", description=__doc__.split("\n")[0]
     )
     parser.add_argument("run_dir")
     parser.add_argument("--json", action="store_true", help='print {"claims": [...]}')

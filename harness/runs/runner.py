@@ -5,9 +5,9 @@
 1. keys every record (`record_key`; duplicates run once, at their first position) and skips
    the keys the store already has for this experiment hash (resume; trials that ended in an
    error are run again);
-2. runs the rest on the chosen executor (`harness.executors`), each through `run_one`;
+2. runs the rest on the chosen executor (`harness.runs.executors`), each through `run_one`;
 3. writes each trial's part file as it arrives, and the frames of the recorded trials
-   (`harness.mcap_log.select_recorded`) to `log.mcap`, in this process only;
+   (`harness.logs.mcap.select_recorded`) to `log.mcap`, in this process only;
 4. finalizes `trials.parquet` and `run.json` and returns the table.
 
 MCAP on resume: an MCAP file cannot be appended to, so each invocation that records anything
@@ -29,10 +29,10 @@ from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
-from harness.executors import error_row, run_records
-from harness.mcap_log import McapLog, select_recorded
-from harness.records import record_columns, record_key
-from harness.store import RunStore
+from suctionbench.harness.logs.mcap import McapLog, select_recorded
+from suctionbench.harness.runs.executors import error_row, run_records
+from suctionbench.harness.runs.store import RunStore
+from suctionbench.harness.trials.records import record_columns, record_key
 
 RunFn = Callable[[Any, bool], tuple[dict[str, Any], dict[str, Any] | None]]
 """A trial runner: `run_fn(record, want_frames) -> (row, payload or None)`, module-level."""
@@ -58,9 +58,9 @@ def run_one(args: tuple[RunFn, Any, str | None]) -> tuple[dict[str, Any], dict[s
 
 
 def acquisition_run_fn(trial, want_frames: bool) -> tuple[dict[str, Any], dict[str, Any] | None]:
-    """The `RunFn` of a grasp-acquisition trial (`harness.trial.run_acquisition`)."""
-    from harness.mcap_log import FrameBuffer, scene_description
-    from harness.trial import build_scene, run_acquisition
+    """The `RunFn` of a grasp-acquisition trial (`harness.trials.acquisition.run_acquisition`)."""
+    from suctionbench.harness.logs.mcap import FrameBuffer, scene_description
+    from suctionbench.harness.trials.acquisition import build_scene, run_acquisition
 
     buffer = None
     if want_frames:
@@ -170,7 +170,7 @@ def run_records_to_store(
         workers: worker processes (default all cores).
         executor: `"local"` or `"dask"`.
         scheduler: Dask scheduler address; None starts a `LocalCluster`.
-        record: `default`, `all`, `failures` or `none` (`harness.mcap_log.select_recorded`).
+        record: `default`, `all`, `failures` or `none` (`harness.logs.mcap.select_recorded`).
         metadata: kept in `run.json` under `"metadata"`.
         progress: show the progress bar (when stderr is a terminal) and the summary line.
 

@@ -7,7 +7,7 @@ normal force's component -N sin(alpha) of eq. (7) ejects it) and only suction ca
 the squeeze of `harness.physics.pinch_squeeze_limit`. The experiment (inset of Fig. 15): (1)
 close on the object, (2) a gentle ~1 N pinch, (3) the grasp force raised until failure.
 
-Scene (no hand): the prism, its apex towards the palm (-y: the prism of `harness.geometry`
+Scene (no hand): the prism, its apex towards the palm (-y: the prism of `harness.model.geometry`
 rotated by pi about z), centroid at the origin; two free, neutrally buoyant flat pads (boxes
 `pad_width_m` x `pad_width_m` x 6 mm, 50 g) flush on the two faces adjacent to the apex, at
 mid-face. Gravity is on; every body is neutrally buoyant. Each pad is a fingertip: the harness
@@ -30,7 +30,7 @@ I's `suction` row ("in water with suction flow", "mostly blocked flow"), so that
 (`friction_under_suction=True`, the default); set it False to keep the water row with suction.
 The μ is fixed for the whole trial (static or dynamic, as in the two predictions of Fig. 15).
 
-Suction: `harness.water.WaterForces` on the prism, with one orifice frame at each pad's face
+Suction: `harness.model.water.WaterForces` on the prism, with one orifice frame at each pad's face
 centre (z = the pad's outward normal, towards the prism) and no drag (the test is
 quasi-static). Where the suction's reaction goes is a modelling choice the paper leaves open,
 and it decides which end of eq. (8)'s range F_sc in [0, F_s] the contact sees:
@@ -72,9 +72,15 @@ from typing import Any
 
 import numpy as np
 
-from harness.divergence import blew_up
-from harness.geometry import make_body, prism_vertices_2d, quat_to_matrix
-from harness.physics import (
+from suctionbench.harness.model.geometry import (
+    make_body,
+    matrix_to_quat,
+    prism_vertices_2d,
+    quat_to_matrix,
+)
+from suctionbench.harness.model.scene import PairFriction, Scene
+from suctionbench.harness.model.water import WaterForces
+from suctionbench.harness.physics import (
     FRICTION_MATERIALS,
     FRICTION_MEDIA,
     FRICTION_STATES,
@@ -85,9 +91,7 @@ from harness.physics import (
     friction_coefficient,
     pinch_squeeze_limit,
 )
-from harness.scene import PairFriction, Scene
-from harness.suction_curve import matrix_to_quat
-from harness.water import WaterForces
+from suctionbench.harness.trials.divergence import blew_up
 
 CONDITIONS = ("no_suction", "suction")
 SUCTION_REACTIONS = ("pads", "ground")
@@ -380,7 +384,7 @@ def _squeeze_at(trial: PinchTrial, t: float) -> float:
 
 def run_pinch(trial: PinchTrial) -> PinchResult:
     """Run one pinch test; never raises for a simulation that blows up (`diverged`)."""
-    from adapters import make_adapter
+    from suctionbench.adapters import make_adapter
 
     wall_start = time.perf_counter()
     scene = build_scene(trial)

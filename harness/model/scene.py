@@ -39,8 +39,8 @@ class BodySpec:
 
     Attributes:
         name: unique name, used by every adapter call (`body_state("object")`).
-        shape: what the body is, for the analytic distance (`harness.geometry`).
-        primitives: its collision geometry, built by `harness.geometry.primitives_for`.
+        shape: what the body is, for the analytic distance (`harness.model.geometry`).
+        primitives: its collision geometry, built by `harness.model.geometry.primitives_for`.
         mass_kg: mass.
         inertia_diag_kgm2: principal inertia about the COM, in the body frame.
         position_m: initial COM position in the world.
