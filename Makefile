@@ -8,11 +8,13 @@ STAMP := $(VENV)/.installed
 
 setup: $(STAMP)
 
-# Reinstall only when the dependency pins change.
+# Reinstall only when the dependency pins change. setuptools announces every editable install with
+# an informational "Editable installation." notice (a warning class, no problem to act on): it is
+# silenced by its message, and every other warning still shows.
 $(STAMP): pyproject.toml
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e '.[dev]'
+	PYTHONWARNINGS="ignore:Editable installation" $(BIN)/python -m pip install --quiet -e '.[dev]'
 	$(BIN)/python -m pip check
 	touch $(STAMP)
 

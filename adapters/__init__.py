@@ -2,7 +2,8 @@
 
 `ENGINES` is the one registry, read by the CLI, the schema and the tests. Entries are lazy
 `"module:Class"` strings so that importing it imports no engine. Adding an engine touches its
-adapter module, one line here and one dependency line in `pyproject.toml`.
+adapter module, one line in `ENGINES` and one in `DISTRIBUTIONS` here, and one dependency line in
+`pyproject.toml`.
 """
 
 from __future__ import annotations
@@ -14,6 +15,24 @@ ENGINES: dict[str, str] = {
     "pybullet": "suctionbench.adapters.pybullet:PybulletAdapter",
     "dart": "suctionbench.adapters.dart:DartAdapter",
 }
+
+DISTRIBUTIONS: dict[str, str] = {
+    "mujoco": "mujoco",
+    "pybullet": "pybullet",
+    "dart": "dartpy",
+}
+"""The PyPI distribution of each engine, whose installed version `engine_version` reads without
+importing the engine."""
+
+
+def engine_version(engine: str) -> str:
+    """The installed version of `engine`'s distribution, or ``"not installed"``."""
+    from importlib.metadata import PackageNotFoundError, version
+
+    try:
+        return version(DISTRIBUTIONS[engine])
+    except PackageNotFoundError:
+        return "not installed"
 
 
 def make_adapter(engine: str, solver: dict[str, Any] | None = None):

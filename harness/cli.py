@@ -12,7 +12,7 @@ import math
 import sys
 from pathlib import Path
 
-from suctionbench.adapters import ENGINES
+from suctionbench.adapters import ENGINES, engine_version
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_ENGINE = 0, 1, 2, 3
 
@@ -217,9 +217,32 @@ def _add_execution_args(parser) -> None:
     parser.add_argument("--out", default=None, help="output directory")
 
 
+def version_text() -> str:
+    """``suctionbench X.Y.Z`` and one line per engine with its installed version."""
+    from importlib.metadata import version
+
+    lines = [f"suctionbench {version('suctionbench')}"]
+    lines += [f"  {engine} {engine_version(engine)}" for engine in ENGINES]
+    return "\n".join(lines)
+
+
+class _VersionAction(argparse.Action):
+    """``--version``: the lines of `version_text`, kept as lines (argparse's own would wrap)."""
+
+    def __init__(self, option_strings, dest, **kwargs):
+        super().__init__(option_strings, dest, nargs=0, **kwargs)
+
+    def __call__(self, parser, namespace, values, option_string=None):
+        print(version_text())
+        parser.exit(0)
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of every subcommand."""
     parser = _Parser(prog="suctionbench", description=__doc__.splitlines()[0])
+    parser.add_argument(
+        "--version", action=_VersionAction, help="print the version and each engine's version"
+    )
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     hand = sub.add_parser("hand", help="the hand description")

@@ -1,0 +1,4 @@
+"""Running sweeps: the experiment schema, expansion into trial records, executors (local pool,
+Dask), the resumable store of a run directory, and the runner that ties them to the MCAP log.
+
+May import `trials`, `logs`, `model`, `physics`, `paths` and the adapter registry; never scoring."""

@@ -1,0 +1,4 @@
+"""One module per trial kind (acquisition, pinch, friction, suction curve): build a scene, step an
+engine adapter under the harness's per-step hooks, classify the outcome; plus trial-record keys.
+
+May import `model`, `physics`, `paths` and `suctionbench.adapters`; never runs, scoring or logs."""

@@ -1,5 +1,5 @@
 # Published claims of Stuart et al., IEEE T-RO 2019, that a simulation experiment can check.
-# Schema and metric vocabulary: harness/claims.py. Quotes are verbatim; " … " marks where a
+# Schema and metric vocabulary: harness/scoring/claims.py. Quotes are verbatim; " … " marks where a
 # figure caption interrupts the sentence in the text. Gains are in %, their tolerances in
 # percentage points. All claims are held-out validation except the one marked calibrated.
 schema_version: 1
