@@ -1,0 +1,319 @@
+"""Metrics of the grasp-acquisition experiments, one engine at a time (Sec. IV).
+
+pvc_tube_grid (Sec. IV-A, Figs. 6-7: areas, gains, rays, closing time, Reynolds number),
+mass_sweep (Sec. IV-B, Figs. 8-9), pump_sweep (Sec. IV-C, Fig. 10, `pump_gain_table`) and
+tilt_5deg (Sec. IV-D, Fig. 11); the grid metrics also measure any new grid experiment.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+import numpy as np
+import pandas as pd
+
+from suctionbench.harness.physics import CYLINDER_DRAG_COEFFICIENT, WATER_DENSITY_KGM3
+from suctionbench.harness.scoring.metrics.common import (
+    Metrics,
+    Series,
+    _acq_setup,
+    _finite,
+    _peak,
+    _put,
+    _unique_floats,
+    metric_key,
+    slice_rows,
+)
+from suctionbench.harness.scoring.metrics.regions import (
+    edge_distance_cells,
+    gain_pct,
+    ray_reach_m,
+    region_area_m2,
+    two_finger_cells,
+)
+
+ACQUISITION_EXPERIMENTS = ("pvc_tube_grid", "mass_sweep", "pump_sweep", "tilt_5deg")
+"""Experiments whose tables hold grasp-acquisition trials (Sec. IV)."""
+
+WATER_VISCOSITY_PAS = 1.0e-3
+"""Dynamic viscosity of water at about 20 °C [Pa s], for the Reynolds number (Sec. III-A)."""
+
+_RAY_ANGLES_DEG = (12.0, 30.0)  # Sec. IV-A, Fig. 7
+_DEFAULT_GAIN_THRESHOLD_PCT = 10.0  # "no notable effect" (stuart2019.yaml, mass_sweep)
+
+
+def _area(df: pd.DataFrame, steps, mirror: bool, **equal: Any) -> float | None:
+    rows = slice_rows(df, **equal)
+    return None if rows.empty else region_area_m2(rows, steps, mirror)
+
+
+def _gain(with_: float | None, without: float | None) -> float | None:
+    return None if with_ is None or without is None else gain_pct(with_, without)
+
+
+def _at(series: Series, x: float) -> float | None:
+    for sx, v in series:
+        if math.isclose(sx, x, rel_tol=1e-9, abs_tol=1e-12):
+            return v
+    return None
+
+
+def _closing_time_s(df: pd.DataFrame) -> float | None:
+    """Median tendon closing time of the trials where the hand closed empty (Sec. IV-A).
+
+    Those are the trials that ended without the object in the hand (``missed`` or
+    ``pushed_away``): no object stopped the tendons, so `harness.trials.acquisition`'s closing time
+    (every
+    tendon at 95 % of its final excursion) is the empty hand's.
+    """
+    if "closing_time_s" not in df.columns:
+        return None
+    empty = _finite(df.loc[df["outcome"].isin(["missed", "pushed_away"]), "closing_time_s"])
+    return float(np.median(empty)) if empty else None
+
+
+def _object_diameter_m(df: pd.DataFrame, params: Mapping[str, Any]) -> float | None:
+    if params.get("object_diameter_m") is not None:
+        return float(params["object_diameter_m"])
+    radius = _peak(df, "object_radius_m")
+    return None if radius is None else 2.0 * radius
+
+
+def _max_reynolds(df: pd.DataFrame, params: Mapping[str, Any]) -> float | None:
+    """Peak object Reynolds number ρ v D / μ (Sec. III-A).
+
+    The speed is the table's ``peak_object_speed_ms`` if it has one; otherwise it is the
+    speed at which eq. (1) gives the table's peak drag for broadside, in-plane motion of a
+    cylinder (A = D L), the motion of the planar acquisition trials.
+    """
+    rho = float(params.get("density_kgm3", WATER_DENSITY_KGM3))
+    diameter = _object_diameter_m(df, params)
+    if diameter is None:
+        return None
+    speed = _peak(df, "peak_object_speed_ms", "max_object_speed_ms")
+    if speed is None:
+        drag = _peak(df, "peak_drag_n")
+        length = params.get("object_length_m")
+        if length is None:
+            length = _peak(df, "object_length_m")
+        if drag is None or length is None:
+            return None
+        cd = float(params.get("drag_coefficient", CYLINDER_DRAG_COEFFICIENT))
+        speed = math.sqrt(2.0 * drag / (rho * cd * diameter * float(length)))
+    return rho * speed * diameter / WATER_VISCOSITY_PAS
+
+
+def _grid_metrics(df: pd.DataFrame, params: Mapping[str, Any], rays: bool) -> Metrics:
+    """pvc_tube_grid (Sec. IV-A, Figs. 6-7) metrics of one engine; also any new grid."""
+    steps, mirror = _acq_setup(df, params)
+    out: Metrics = {}
+    areas = {c: _area(df, steps, mirror, condition=c) for c in ("no_hydro", "drag", "drag_suction")}
+    _put(out, "area_none_m2", areas["no_hydro"])
+    _put(out, "area_drag_m2", areas["drag"])
+    _put(out, "area_drag_suction_m2", areas["drag_suction"])
+    _put(out, "suction_gain_pct", _gain(areas["drag_suction"], areas["drag"]))
+    _put(out, "drag_gain_pct", _gain(areas["drag"], areas["no_hydro"]))
+    _put(out, "closing_time_s", _closing_time_s(df))
+    _put(
+        out,
+        "max_fingertip_speed_ms",
+        _peak(df, "max_fingertip_speed_ms", "peak_fingertip_speed_ms"),
+    )
+    _put(out, "max_object_reynolds", _max_reynolds(df, params))
+    if rays:
+        for condition in ("drag", "drag_suction"):
+            rows = slice_rows(df, condition=condition)
+            if rows.empty:
+                continue
+            for angle in _RAY_ANGLES_DEG:
+                name = f"ray_reach_{condition}_{angle:.0f}deg_m"
+                _put(out, name, ray_reach_m(rows, angle, steps))
+    return out
+
+
+def _mass_series(df, steps, mirror, **equal) -> tuple[Series, Series, Series]:
+    """(no-suction area, suction area, gain) vs mass, over masses with both conditions."""
+    area_d: Series = []
+    area_s: Series = []
+    gain: Series = []
+    for mass in _unique_floats(df, "object_mass_kg"):
+        a_d = _area(df, steps, mirror, condition="drag", object_mass_kg=mass, **equal)
+        a_s = _area(df, steps, mirror, condition="drag_suction", object_mass_kg=mass, **equal)
+        if a_d is not None:
+            area_d.append((mass, a_d))
+        if a_s is not None:
+            area_s.append((mass, a_s))
+        if a_d is not None and a_s is not None:
+            gain.append((mass, gain_pct(a_s, a_d)))
+    return area_d, area_s, gain
+
+
+def _fade_mass_kg(gain: Series, threshold_pct: float) -> float | None:
+    """The smallest swept mass from which on every gain stays below the threshold (Fig. 9)."""
+    if not gain or gain[-1][1] >= threshold_pct:
+        return None
+    fade = gain[-1][0]
+    for mass, g in reversed(gain):
+        if g >= threshold_pct:
+            break
+        fade = mass
+    return fade
+
+
+def _mass_sweep_metrics(df: pd.DataFrame, params: Mapping[str, Any]) -> Metrics:
+    """mass_sweep (Sec. IV-B, Figs. 8-9) metrics of one engine."""
+    steps, mirror = _acq_setup(df, params)
+    area_d, area_s, gain = _mass_series(df, steps, mirror)
+    out: Metrics = {}
+    _put(out, "area_no_suction_m2_vs_mass", area_d)
+    _put(out, "area_suction_m2_vs_mass", area_s)
+    _put(out, "suction_gain_pct_vs_mass", gain)
+    _put(out, "suction_gain_pct_at_10kg", _at(gain, 10.0))
+    _put(out, "suction_gain_pct_at_1kg", _at(gain, 1.0))
+    above = [g for m, g in gain if m > 2.0 * (1.0 + 1e-9)]
+    below = [g for m, g in gain if m < 1.0 * (1.0 - 1e-9)]
+    _put(out, "max_suction_gain_pct_above_2kg", max(above) if above else None)
+    _put(out, "min_suction_gain_pct_below_1kg", min(below) if below else None)
+    a50, a100 = _at(area_d, 0.05), _at(area_d, 0.1)
+    if a50 is not None and a100 is not None:
+        _put(out, "area_ratio_50g_to_100g", 1.0 + gain_pct(a50, a100) / 100.0)
+    g50, g100 = _at(gain, 0.05), _at(gain, 0.1)
+    if g50 is not None and g100 is not None and math.isfinite(g50) and math.isfinite(g100):
+        _put(out, "suction_gain_pct_diff_50g_to_100g", g50 - g100)
+    rows = slice_rows(df, object_mass_kg=0.1)
+    inertia = _peak(rows, "peak_inertia_n")
+    if inertia is None:
+        accel = _peak(rows, "peak_object_accel_ms2", "peak_accel_ms2")
+        inertia = None if accel is None else 0.1 * accel
+    drag = _peak(rows, "peak_drag_n")
+    if drag is not None and inertia is not None and inertia > 0.0:
+        _put(out, "max_drag_to_inertia_ratio_at_100g", drag / inertia)
+    threshold = float(params.get("gain_threshold_pct", _DEFAULT_GAIN_THRESHOLD_PCT))
+    _put(out, "mass_gain_below_threshold_kg", _fade_mass_kg(gain, threshold))
+    return out
+
+
+def _slope(xs: Sequence[float], ys: Sequence[float]) -> float | None:
+    x, y = np.asarray(xs, dtype=float), np.asarray(ys, dtype=float)
+    if len(x) < 2:
+        return None
+    var = float(np.sum((x - x.mean()) ** 2))
+    return None if var == 0.0 else float(np.sum((x - x.mean()) * (y - y.mean())) / var)
+
+
+def _r2_line(xs: Sequence[float], ys: Sequence[float]) -> float | None:
+    x, y = np.asarray(xs, dtype=float), np.asarray(ys, dtype=float)
+    slope = _slope(x, y)
+    if slope is None or len(x) < 3:
+        return None
+    fit = y.mean() + slope * (x - x.mean())
+    ss_tot = float(np.sum((y - y.mean()) ** 2))
+    ss_res = float(np.sum((y - fit) ** 2))
+    return 1.0 if ss_tot == 0.0 else 1.0 - ss_res / ss_tot
+
+
+def pump_gain_table(
+    df: pd.DataFrame, grid_step_m: float | Sequence[float], mirror_x: bool
+) -> dict[float, Series]:
+    """Suction gain vs mass per pump scale, Fig. 10.
+
+    The baseline of every scale is the ``drag`` region at the same mass (the pump sweep runs
+    drag at pump scale 1 only: without suction the pump is irrelevant).
+
+    Args:
+        df: pump_sweep trials of one engine.
+        grid_step_m: The grid step [m].
+        mirror_x: Whether the region is mirrored.
+
+    Returns:
+        Pump scale -> ``[(mass_kg, gain_pct), ...]`` sorted by mass.
+    """
+    drag = {
+        m: _area(df, grid_step_m, mirror_x, condition="drag", object_mass_kg=m)
+        for m in _unique_floats(df, "object_mass_kg")
+    }
+    suction = slice_rows(df, condition="drag_suction")
+    table: dict[float, Series] = {}
+    for scale in _unique_floats(suction, "pump_scale"):
+        rows = slice_rows(suction, pump_scale=scale)
+        series: Series = []
+        for mass, baseline in drag.items():
+            area = _area(rows, grid_step_m, mirror_x, object_mass_kg=mass)
+            if area is not None and baseline is not None:
+                series.append((mass, gain_pct(area, baseline)))
+        if series:
+            table[scale] = sorted(series)
+    return table
+
+
+def _pump_sweep_metrics(df: pd.DataFrame, params: Mapping[str, Any]) -> Metrics:
+    """pump_sweep (Sec. IV-C, Fig. 10) metrics of one engine.
+
+    Masses whose drag-only region is empty have an infinite gain at every scale; they are
+    left out of the mass average and of the sensitivity fit. The sensitivity of a mass is the
+    least-squares slope of its gain over the pump scales; ``sensitivity_vs_mass_linear_r2``
+    and ``most_sensitive_mass_kg`` need three masses or more.
+    """
+    steps, mirror = _acq_setup(df, params)
+    table = pump_gain_table(df, steps, mirror)
+    out: Metrics = {}
+    if not table:
+        return out
+    for scale, series in table.items():
+        _put(out, metric_key("suction_gain_pct_vs_mass", {"pump_scale": scale}), series)
+    scales = sorted(table)
+    masses = sorted({m for s in table.values() for m, g in s if math.isfinite(g)})
+    averaged: Series = []
+    for scale in scales:
+        gains = [g for _, g in table[scale] if math.isfinite(g)]
+        if gains:
+            averaged.append((scale, float(np.mean(gains))))
+    _put(out, "suction_gain_pct_vs_pump_scale", averaged)
+    sensitivity: Series = []
+    for mass in masses:
+        pts = [(s, _at(table[s], mass)) for s in scales]
+        pts = [(s, g) for s, g in pts if g is not None and math.isfinite(g)]
+        slope = _slope([s for s, _ in pts], [g for _, g in pts])
+        if slope is not None:
+            sensitivity.append((mass, slope))
+    _put(out, "sensitivity_pct_per_scale_vs_mass", sensitivity)
+    if len(sensitivity) >= 3:  # a line through two points, or a maximum of one, says nothing
+        _put(out, "sensitivity_vs_mass_linear_r2", _r2_line(*zip(*sensitivity, strict=True)))
+        best = max(sensitivity, key=lambda p: p[1])
+        _put(out, "most_sensitive_mass_kg", best[0])
+    _put(out, "suction_gain_pct_at_10kg_max_scale", _at(table[scales[-1]], 10.0))
+    return out
+
+
+def _tilt_metrics(df: pd.DataFrame, params: Mapping[str, Any]) -> Metrics:
+    """tilt_5deg (Sec. IV-D, Fig. 11) metrics of one engine.
+
+    The tilted slice is the largest |tilt| of the table; two-finger cells are counted once per
+    simulated cell and condition (both conditions, not mirrored).
+    """
+    steps, mirror = _acq_setup(df, params)
+    out: Metrics = {}
+    tilts = _unique_floats(df, "tilt_deg")
+    aligned = [t for t in tilts if abs(t) < 1e-9]
+    tilted = [t for t in tilts if abs(t) >= 1e-9]
+    if aligned:
+        rows = slice_rows(df, tilt_deg=0.0)
+        a_s, a_d = (_area(rows, steps, mirror, condition=c) for c in ("drag_suction", "drag"))
+        _put(out, "suction_gain_pct_aligned", _gain(a_s, a_d))
+    if tilted:
+        tilt = max(tilted, key=abs)
+        rows = slice_rows(df, tilt_deg=tilt)
+        a_s, a_d = (_area(rows, steps, mirror, condition=c) for c in ("drag_suction", "drag"))
+        _put(out, "suction_gain_pct_tilted", _gain(a_s, a_d))
+        cells = two_finger_cells(rows)
+        _put(out, "two_finger_grasp_count_tilted", float(len(cells)))
+        distances: list[float] = []
+        for condition, group in cells.groupby("condition", sort=True):
+            slice_ = slice_rows(rows, condition=condition)
+            pairs = list(zip(group["x_m"], group["y_m"], strict=True))
+            distances += edge_distance_cells(slice_, pairs, steps, mirror)
+        if distances:
+            _put(out, "two_finger_grasp_mean_edge_distance_cells", float(np.mean(distances)))
+    return out

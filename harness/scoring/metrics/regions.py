@@ -1,0 +1,299 @@
+"""Grasp regions of the acquisition grids (Sec. IV, Figs. 7-11) and their comparisons.
+
+Region cells and areas (a cell is in the region when at least half of its trials succeeded;
+mirrored grids count x > 0 twice), suction and drag gains (Sec. IV-A), ray reach along 12 and 30
+degrees (Fig. 7), the IoU of two regions (engine agreement), two-finger cells and their distance
+to the region's edge (Sec. IV-D, Fig. 11). Conventions: `harness.scoring.metrics.common`.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable, Sequence
+
+import numpy as np
+import pandas as pd
+
+from suctionbench.harness.scoring.metrics.common import grid_steps_m, slice_rows
+
+_DECIMALS = 9  # coordinates are rounded to 1e-9 m (as `harness.runs.schema.Range.values` does)
+_SUCCESS_OUTCOMES = frozenset({"power_grasp", "two_finger_grasp"})
+
+
+def _success(df: pd.DataFrame) -> np.ndarray:
+    """Per-row success: the ``success`` column, else ``outcome`` in power/two-finger grasp."""
+    if "success" in df.columns:
+        return df["success"].fillna(False).to_numpy(dtype=bool)
+    return df["outcome"].isin(_SUCCESS_OUTCOMES).to_numpy(dtype=bool)
+
+
+def region_cells(df: pd.DataFrame) -> pd.DataFrame:
+    """The grid cells of one slice of an acquisition table and whether each is in the region.
+
+    Args:
+        df: Acquisition trials of one engine and one condition / mass / tilt / pump scale
+            (Sec. IV), with ``x_m``, ``y_m`` and ``success`` (or ``outcome``).
+
+    Returns:
+        One row per cell: ``x_m``, ``y_m`` (rounded to 1e-9 m), ``success_frac`` (fraction of
+        its trials that succeeded), ``in_region`` (``success_frac >= 0.5``), ``trials``.
+    """
+    if df.empty:
+        return pd.DataFrame(
+            {
+                "x_m": pd.Series([], dtype=float),
+                "y_m": pd.Series([], dtype=float),
+                "success_frac": pd.Series([], dtype=float),
+                "in_region": pd.Series([], dtype=bool),
+                "trials": pd.Series([], dtype=int),
+            }
+        )
+    frame = pd.DataFrame(
+        {
+            "x_m": np.round(df["x_m"].to_numpy(dtype=float), _DECIMALS),
+            "y_m": np.round(df["y_m"].to_numpy(dtype=float), _DECIMALS),
+            "ok": _success(df).astype(float),
+        }
+    )
+    cells = frame.groupby(["x_m", "y_m"], sort=True)["ok"].agg(["mean", "size"]).reset_index()
+    cells = cells.rename(columns={"mean": "success_frac", "size": "trials"})
+    cells["in_region"] = cells["success_frac"] >= 0.5
+    return cells[["x_m", "y_m", "success_frac", "in_region", "trials"]]
+
+
+def cell_weights(
+    x_m: Sequence[float] | np.ndarray, mirror_x: bool, grid_step_m: float | Sequence[float]
+) -> np.ndarray:
+    """How many cells of the full (mirrored) grid each simulated cell stands for (Fig. 7).
+
+    Args:
+        x_m: Cell x coordinates [m].
+        mirror_x: Whether the experiment simulated x >= 0 only and mirrors the region.
+        grid_step_m: The grid step (float or ``(dx, dy)``) [m]; sets the tolerance on x = 0.
+
+    Returns:
+        1 everywhere without mirroring; with it 2 at x > 0 and 1 at x = 0.
+
+    Raises:
+        ValueError: If a mirrored table holds cells at x < 0.
+    """
+    x = np.asarray(x_m, dtype=float)
+    if not mirror_x:
+        return np.ones_like(x)
+    tol = 1e-6 * grid_steps_m(grid_step_m)[0]
+    if np.any(x < -tol):
+        raise ValueError("a mirrored experiment simulates x >= 0 only, but the table has x < 0")
+    return np.where(x > tol, 2.0, 1.0)
+
+
+def region_area_m2(df: pd.DataFrame, grid_step_m: float | Sequence[float], mirror_x: bool) -> float:
+    """Area of the grasp region of one slice, Sec. IV (Figs. 7, 9, 11): cell area x cells.
+
+    Args:
+        df: Acquisition trials of one engine and one condition / mass / tilt / pump scale.
+        grid_step_m: The experiment's grid step [m] (float or ``(dx, dy)``).
+        mirror_x: Whether only x >= 0 was simulated (cells at x > 0 count twice).
+
+    Returns:
+        The area [m^2]; 0 for an empty table.
+    """
+    dx, dy = grid_steps_m(grid_step_m)
+    cells = region_cells(df)
+    if cells.empty:
+        return 0.0
+    weights = cell_weights(cells["x_m"].to_numpy(), mirror_x, (dx, dy))
+    return float(dx * dy * np.sum(weights * cells["in_region"].to_numpy(dtype=float)))
+
+
+def gain_pct(area_with_m2: float, area_without_m2: float) -> float:
+    """Percentage gain of a region, ``100 (A_with - A_without) / A_without`` (Sec. IV).
+
+    Args:
+        area_with_m2: Region area with the effect (suction, or drag) [m^2].
+        area_without_m2: Region area without it [m^2].
+
+    Returns:
+        The gain [%]: 0 when both are empty, ``inf`` when only the baseline is empty.
+    """
+    a, b = float(area_with_m2), float(area_without_m2)
+    if b == 0.0:
+        return 0.0 if a == 0.0 else math.inf
+    return 100.0 * (a - b) / b
+
+
+def suction_gain_pct(
+    df: pd.DataFrame, grid_step_m: float | Sequence[float], mirror_x: bool
+) -> float:
+    """Suction gain of one slice, Sec. IV-A "Suction increases the grasp region area by 34%".
+
+    Args:
+        df: Acquisition trials of one engine at one mass / tilt / pump scale, holding both the
+            ``drag`` and the ``drag_suction`` conditions.
+        grid_step_m: The grid step [m].
+        mirror_x: Whether the region is mirrored.
+
+    Returns:
+        ``100 (A_drag_suction - A_drag) / A_drag`` [%] (see `gain_pct`).
+
+    Raises:
+        ValueError: If either condition has no trials.
+    """
+    return _condition_gain(df, "drag_suction", "drag", grid_step_m, mirror_x)
+
+
+def drag_gain_pct(df: pd.DataFrame, grid_step_m: float | Sequence[float], mirror_x: bool) -> float:
+    """Drag's effect on the region, Sec. IV-A: ``100 (A_drag - A_no_hydro) / A_no_hydro`` [%].
+
+    Raises:
+        ValueError: If either condition has no trials.
+    """
+    return _condition_gain(df, "drag", "no_hydro", grid_step_m, mirror_x)
+
+
+def _condition_gain(df, with_, without, grid_step_m, mirror_x) -> float:
+    a, b = slice_rows(df, condition=with_), slice_rows(df, condition=without)
+    if a.empty or b.empty:
+        raise ValueError(f"a gain needs both {with_!r} and {without!r} trials")
+    return gain_pct(
+        region_area_m2(a, grid_step_m, mirror_x), region_area_m2(b, grid_step_m, mirror_x)
+    )
+
+
+def ray_reach_m(df: pd.DataFrame, angle_deg: float, grid_step_m: float | Sequence[float]) -> float:
+    """Farthest successful start along a ray from the palm centre, Sec. IV-A, Fig. 7.
+
+    The ray leaves the origin (object touching the palm at its centre) at ``angle_deg``
+    anticlockwise from the palm plane, direction ``(cos a, sin a)`` in (x, y). A region cell
+    lies on it when its distance to the ray is at most half a grid step.
+
+    Args:
+        df: Acquisition trials of one engine and condition.
+        angle_deg: Ray angle [deg] (the paper's 12 and 30).
+        grid_step_m: The grid step [m]; the smaller of (dx, dy) sets the half-cell band.
+
+    Returns:
+        The largest distance along the ray [m] of a region cell on it; 0 if none.
+    """
+    dx, dy = grid_steps_m(grid_step_m)
+    cells = region_cells(df)
+    cells = cells[cells["in_region"]]
+    if cells.empty:
+        return 0.0
+    a = math.radians(angle_deg)
+    ux, uy = math.cos(a), math.sin(a)
+    x, y = cells["x_m"].to_numpy(), cells["y_m"].to_numpy()
+    along = x * ux + y * uy
+    across = np.abs(-x * uy + y * ux)
+    on_ray = (along >= -1e-12) & (across <= 0.5 * min(dx, dy) * (1.0 + 1e-9))
+    return float(along[on_ray].max()) if np.any(on_ray) else 0.0
+
+
+def _cell_set(
+    region: pd.DataFrame | Iterable[tuple[float, float]],
+) -> set[tuple[float, float]]:
+    if isinstance(region, pd.DataFrame):
+        if "in_region" not in region.columns:
+            region = region_cells(region)
+        region = region[region["in_region"]]
+        pairs: Iterable[tuple[float, float]] = zip(
+            region["x_m"].to_numpy(dtype=float), region["y_m"].to_numpy(dtype=float), strict=True
+        )
+    else:
+        pairs = region
+    return {(round(float(x), _DECIMALS), round(float(y), _DECIMALS)) for x, y in pairs}
+
+
+def region_iou(
+    a: pd.DataFrame | Iterable[tuple[float, float]],
+    b: pd.DataFrame | Iterable[tuple[float, float]],
+    mirror_x: bool = False,
+) -> float:
+    """Intersection over union of two grasp regions (engine agreement; not in the paper).
+
+    Args:
+        a: A region: acquisition trials of one slice (cells in the region are taken), the
+            output of `region_cells`, or an iterable of ``(x_m, y_m)`` region cells.
+        b: The other region, in the same forms.
+        mirror_x: Weight the cells as the mirrored region does (x > 0 twice, x = 0 once).
+
+    Returns:
+        ``|A ∩ B| / |A ∪ B|`` in [0, 1], areas counted with the mirror weights; 1 when both
+        regions are empty (they agree).
+    """
+    sa, sb = _cell_set(a), _cell_set(b)
+    union = sa | sb
+    if not union:
+        return 1.0
+
+    def weight(cells: set[tuple[float, float]]) -> float:
+        if not cells:
+            return 0.0
+        xs = np.array([x for x, _ in cells])
+        if not mirror_x:
+            return float(len(cells))
+        return float(np.sum(np.where(xs > 1e-9, 2.0, 1.0)))
+
+    return weight(sa & sb) / weight(union)
+
+
+def two_finger_cells(df: pd.DataFrame) -> pd.DataFrame:
+    """The cells where a trial settled in a two-finger grasp (Sec. IV-D, Fig. 11 asterisks).
+
+    Args:
+        df: Acquisition trials (any slices).
+
+    Returns:
+        The unique ``(condition, x_m, y_m)`` (``condition`` only if the table has it) of the
+        trials whose outcome is ``two_finger_grasp``.
+    """
+    keys = [c for c in ("condition", "x_m", "y_m") if c in df.columns]
+    rows = df[df["outcome"] == "two_finger_grasp"]
+    out = pd.DataFrame({k: rows[k].to_numpy() for k in keys})
+    for k in ("x_m", "y_m"):
+        out[k] = np.round(out[k].to_numpy(dtype=float), _DECIMALS)
+    return out.drop_duplicates().sort_values(keys).reset_index(drop=True)
+
+
+def edge_distance_cells(
+    df: pd.DataFrame,
+    cells: Iterable[tuple[float, float]],
+    grid_step_m: float | Sequence[float],
+    mirror_x: bool,
+) -> list[float]:
+    """Distance of each given cell to the nearest cell outside the region, in cells (Fig. 11).
+
+    Outside means a grid cell of the slice not in the region, or any position beyond the
+    simulated grid (a one-cell ring around it). A mirrored region is mirrored first, so x = 0
+    is no edge.
+
+    Args:
+        df: Acquisition trials of one slice (one engine, condition, mass, tilt).
+        cells: The ``(x_m, y_m)`` cells to measure (e.g. two-finger grasps).
+        grid_step_m: The grid step [m].
+        mirror_x: Whether the region is mirrored.
+
+    Returns:
+        One Euclidean distance [cells] per given cell (>= 1 for a cell in the region).
+    """
+    dx, dy = grid_steps_m(grid_step_m)
+    grid = region_cells(df)
+    if grid.empty:
+        return [math.nan for _ in cells]
+    x, y, inside = grid["x_m"].to_numpy(), grid["y_m"].to_numpy(), grid["in_region"].to_numpy()
+    if mirror_x:
+        side = x > 1e-6 * dx
+        x = np.concatenate([x, -x[side]])
+        y = np.concatenate([y, y[side]])
+        inside = np.concatenate([inside, inside[side]])
+    x0, y0 = x.min(), y.min()
+    ix = np.rint((x - x0) / dx).astype(int) + 1
+    iy = np.rint((y - y0) / dy).astype(int) + 1
+    occupied = np.zeros((ix.max() + 2, iy.max() + 2), dtype=bool)
+    occupied[ix, iy] = inside
+    out_i, out_j = np.nonzero(~occupied)
+    distances = []
+    for cx, cy in cells:
+        ci = (float(cx) - x0) / dx + 1
+        cj = (float(cy) - y0) / dy + 1
+        distances.append(float(np.sqrt(np.min((out_i - ci) ** 2 + (out_j - cj) ** 2))))
+    return distances

@@ -1,0 +1,110 @@
+"""The report of a run: ``report.md`` and one PNG per paper figure, in the run directory.
+
+`write_report(run_dir)` scores the run (`harness.scoring.check.check_run`) and writes
+
+- ``figures/fig05_suction_force.png``: eq. (5)'s curve (Fig. 5) and the force each engine
+  applied at each gap;
+- ``figures/fig07_pvc_grid.png``: the grid outcomes per engine and condition with the 12° and
+  30° rays (Sec. IV-A, Fig. 7);
+- ``figures/fig09_area_vs_mass.png``: region area vs mass, with and without suction, per
+  engine (Sec. IV-B, Fig. 9);
+- ``figures/fig10_pump_gain.png``: suction gain vs mass per pump scale (Sec. IV-C, Fig. 10);
+- ``figures/fig11_tilt_regions.png``: aligned vs 5° tilted regions, two-finger grasps marked
+  (Sec. IV-D, Fig. 11);
+- ``figures/fig14_pinch_map.png``: the eq. (7)-(8) pull-out map over α and μ with the α_c line
+  (Sec. V-B, Fig. 14), purely from `harness.physics.pinch_max_pullout`;
+- ``figures/fig15_squeeze_limit.png``: eq. (7)'s squeeze limit vs α for the static and dynamic
+  μ against each engine's measured squeeze at ejection (Sec. V-B, Fig. 15);
+- ``figures/table1_friction.png``: each engine's measured μ beside Table I (Sec. V-A);
+
+and ``report.md`` with the claims table, which claims were calibration and which held-out
+validation, Table I, where the engines disagree and why (IoU of their regions, spread of each
+metric, the solver settings they used), and a line per experiment that was not run. Every
+figure is always written: one whose data is missing says "not run" on it. Matplotlib draws
+with the Agg canvas directly (no pyplot, no global backend switch).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from suctionbench.harness.scoring.check import check_run
+from suctionbench.harness.scoring.claims import PublishedResults, load_published
+from suctionbench.harness.scoring.report.common import FIGURES_DIR, REPORT_FILE
+from suctionbench.harness.scoring.report.figures import _draw_all
+from suctionbench.harness.scoring.report.text import (
+    _baseline_section,
+    _calibration_section,
+    _claims_section,
+    _disagreement_section,
+    _figures_section,
+    _runs_section,
+    _table1_section,
+)
+from suctionbench.harness.scoring.rows import CheckReport
+from suctionbench.harness.scoring.run_data import RunData
+
+__all__ = ["write_report"]
+
+
+def write_report(
+    run_dir: str | Path,
+    published: PublishedResults | None = None,
+    baselines_dir: str | Path | None = None,
+    report: CheckReport | None = None,
+) -> Path:
+    """Writes ``report.md`` and ``figures/*.png`` into the run directory (module docstring).
+
+    Args:
+        run_dir: A reproduce run or a single-experiment run (`harness.scoring.check`).
+        published: The claims; default ``results/published/stuart2019.yaml``.
+        baselines_dir: Also compare with the baseline of the run's profile there.
+        report: A `harness.scoring.check.CheckReport` already computed for this run (saves a
+        rescore).
+
+    Returns:
+        The path of ``report.md``.
+
+    Raises:
+        suctionbench.harness.scoring.check.RunDirError: The directory is not a run directory.
+    """
+    published = published or load_published()
+    if report is None:
+        report = check_run(run_dir, baselines_dir=baselines_dir, published=published)
+    run = report.run
+    notes = _draw_all(run, report, run.path / FIGURES_DIR)
+    versions = _versions(run)
+    lines = [f"# suctionbench report: {run.path.name}", ""]
+    lines.append(
+        f'Stuart et al., "{published.paper.title}", {published.paper.venue} '
+        f"{published.paper.year} (doi {published.paper.doi}), replayed in "
+        f"{', '.join(sorted(e for e in versions if e != 'analytic')) or 'no engine'}."
+    )
+    lines.append("")
+    lines.append(f"- run directory: `{run.path}` ({run.kind} run)")
+    lines.append(f"- profile: {run.profile or '-'}")
+    for engine, version in sorted(versions.items()):
+        lines.append(f"- {engine}: {version}")
+    lines.append("")
+    lines += _runs_section(run, report)
+    lines += _calibration_section(report, published)
+    lines += _claims_section(report)
+    lines += _figures_section(notes)
+    lines += _table1_section(run, report)
+    lines += _disagreement_section(run, report)
+    lines += _baseline_section(report)
+    path = run.path / REPORT_FILE
+    path.write_text("\n".join(lines).rstrip() + "\n", encoding="utf-8")
+    return path
+
+
+def _versions(run: RunData) -> dict[str, str]:
+    out: dict[str, set[str]] = {}
+    for data in run.experiments.values():
+        df = data.table
+        if df is None or "engine_version" not in df.columns:
+            continue
+        for engine, version in zip(df["engine"], df["engine_version"], strict=True):
+            if isinstance(version, str):
+                out.setdefault(str(engine), set()).add(version)
+    return {e: ", ".join(sorted(v)) for e, v in out.items()}

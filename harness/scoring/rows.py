@@ -1,0 +1,211 @@
+"""Scoring rows: one claim for one engine (`CheckRow`), and the report that holds them.
+
+`score_claim` turns an engine's metrics into a row (error for value claims, signed margin for
+the other kinds, `harness.scoring.claims.evaluate_claim`); `CheckReport` collects the rows of
+a run with its metrics, and gives the ``check`` exit code (1 when a required row fails).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+from suctionbench.harness.scoring.claims import Claim, PublishedResults, evaluate_claim
+from suctionbench.harness.scoring.metrics import (
+    claim_conditions,
+    experiment_metrics,
+    metric_key,
+    reduce_series,
+)
+from suctionbench.harness.scoring.run_data import ExperimentData, RunData
+
+__all__ = ["CheckReport", "CheckRow", "score_claim"]
+
+
+@dataclass(frozen=True)
+class CheckRow:
+    """One claim (or baseline metric) scored for one engine.
+
+    Attributes:
+        claim: The claim id, or ``baseline.<experiment>.<metric>``.
+        engine: The engine (``analytic`` for the pinch map).
+        experiment: The claim's experiment.
+        metric: The metric scored (with its condition, `harness.scoring.metrics.metric_key`).
+        published: The published reference (value, bound, or the other metric of an
+            ordering; the accepted value of a baseline row); None for trends and ranges.
+        simulated: The engine's value, None when not run.
+        error: ``simulated - published`` for value claims and baselines, else the signed
+            margin (> 0 holds with room, < 0 violated).
+        tolerance: The claim's tolerance (a baseline row: the allowed change).
+        verdict: ``pass``, ``fail`` or ``not_run``.
+        calibrated: Whether a model parameter was fitted on this claim (not validation).
+        required: Whether a fail makes ``check`` fail.
+        source: Where in the paper (a baseline row: the baseline file).
+        expected: The claim in words, e.g. ``34 ± 20``, ``<= 10``, ``> other_metric``.
+        note: Why not run, or what else to know.
+    """
+
+    claim: str
+    engine: str
+    experiment: str
+    metric: str
+    published: float | None
+    simulated: float | None
+    error: float | None
+    tolerance: float | None
+    verdict: str
+    calibrated: bool
+    required: bool
+    source: str
+    expected: str = ""
+    note: str = ""
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready dict; non-finite numbers become None (the note says so)."""
+        out = asdict(self)
+        for key in ("published", "simulated", "error", "tolerance"):
+            value = out[key]
+            if isinstance(value, float) and not math.isfinite(value):
+                out[key] = None
+                extra = f"{key} is {value}"
+                out["note"] = f"{out['note']}; {extra}" if out["note"] else extra
+        return out
+
+
+@dataclass
+class CheckReport:
+    """Everything `check_run` found.
+
+    Attributes:
+        run: The loaded run.
+        rows: Claim rows (published order, then engine), then baseline rows.
+        metrics: Experiment -> engine -> metric -> value
+        (`harness.scoring.metrics.experiment_metrics`).
+        errors: Experiment -> why its metrics could not be computed.
+        baseline: The baseline file compared with, or None.
+        notes: Run-level notes (baseline missing, another version, ...).
+    """
+
+    run: RunData
+    rows: list[CheckRow]
+    metrics: dict[str, dict[str, dict[str, Any]]] = field(default_factory=dict)
+    errors: dict[str, str] = field(default_factory=dict)
+    baseline: Path | None = None
+    notes: list[str] = field(default_factory=list)
+
+    @property
+    def exit_code(self) -> int:
+        """1 when a required row fails, else 0."""
+        return 1 if any(r.required and r.verdict == "fail" for r in self.rows) else 0
+
+    def counts(self) -> dict[str, int]:
+        """Number of rows per verdict, plus ``required_fail``."""
+        out = {"pass": 0, "fail": 0, "not_run": 0, "required_fail": 0}
+        for r in self.rows:
+            out[r.verdict] += 1
+            out["required_fail"] += int(r.required and r.verdict == "fail")
+        return out
+
+    def to_json(self) -> dict[str, Any]:
+        """``{"claims": [row, ...]}``, the documented ``--json`` output."""
+        return {"claims": [r.to_dict() for r in self.rows]}
+
+
+def _expected(claim: Claim) -> str:
+    tol = f" (tol {claim.tolerance:g})" if claim.tolerance else ""
+    if claim.kind == "value":
+        return f"{claim.value:g} ± {claim.tolerance:g}"
+    if claim.kind == "threshold":
+        return f"{claim.op} {claim.bound:g}{tol}"
+    if claim.kind == "ordering":
+        return f"{claim.op} {claim.other_metric}{tol}"
+    if claim.kind == "range":
+        return f"[{claim.low:g}, {claim.high:g}]{tol}"
+    return f"{claim.direction}{tol}"
+
+
+def _resolve(value: Any, claim: Claim) -> tuple[float | None, str]:
+    """A metric's value as the claim scores it (series reduced), and a note."""
+    if value is None:
+        return None, "metric not computed from this run's table"
+    if isinstance(value, list):
+        if claim.kind != "trend" or claim.direction is None:
+            return None, "a series metric needs a trend claim"
+        reduced = reduce_series(value, claim.direction)
+        if reduced is None:
+            return None, "series has too few points"
+        return reduced, f"worst step of {len(value)} points"
+    return float(value), ""
+
+
+def score_claim(claim: Claim, engine: str, metrics: Mapping[str, Any] | None) -> CheckRow:
+    """Scores one claim for one engine from that engine's metrics.
+
+    Args:
+        claim: The claim.
+        engine: The engine.
+        metrics: The engine's metrics (`harness.scoring.metrics.experiment_metrics`), or None when
+        the
+            engine has no trials.
+
+    Returns:
+        The row.
+    """
+    key = metric_key(claim.metric, claim.condition)
+    note = ""
+    if metrics is None:
+        simulated, note = None, "engine has no trials in this run"
+    else:
+        simulated, note = _resolve(metrics.get(key), claim)
+    others: dict[str, float | None] = {}
+    if claim.kind == "ordering" and claim.other_metric is not None and metrics is not None:
+        other, other_note = _resolve(
+            metrics.get(metric_key(claim.other_metric, claim.condition)), claim
+        )
+        if claim.other_metric != claim.metric:
+            others[claim.other_metric] = other
+        if other is None and simulated is not None:
+            note = f"{claim.other_metric}: {other_note}"
+    verdict = evaluate_claim(claim, simulated, others)
+    if verdict.verdict != "not_run" and note.startswith("metric not"):
+        note = ""
+    return CheckRow(
+        claim=claim.id,
+        engine=engine,
+        experiment=claim.experiment,
+        metric=key,
+        published=verdict.published,
+        simulated=verdict.simulated,
+        error=verdict.error,
+        tolerance=verdict.tolerance,
+        verdict=verdict.verdict,
+        calibrated=claim.calibrated,
+        required=claim.required,
+        source=claim.source,
+        expected=_expected(claim),
+        note=note,
+    )
+
+
+def _experiment_metrics(
+    data: ExperimentData, published: PublishedResults
+) -> tuple[dict[str, dict[str, Any]], str]:
+    if data.table is None:
+        return {}, data.note or "not run"
+    conditions = claim_conditions(published.claims).get(data.name, [])
+    try:
+        metrics = experiment_metrics(data.name, data.table, data.params, conditions or None)
+    except KeyError as exc:
+        return {}, f"cannot score: {exc.args[0] if exc.args else exc} unknown (params: " + (
+            f"{data.note})" if data.note else "none found)"
+        )
+    except ValueError as exc:
+        return {}, f"cannot score: {exc}"
+    return metrics, ""
+
+
+def _with_note(row: CheckRow, note: str) -> CheckRow:
+    return CheckRow(**{**asdict(row), "note": note})
