@@ -59,7 +59,7 @@ def run_one(args: tuple[RunFn, Any, str | None]) -> tuple[dict[str, Any], dict[s
 
 def acquisition_run_fn(trial, want_frames: bool) -> tuple[dict[str, Any], dict[str, Any] | None]:
     """The `RunFn` of a grasp-acquisition trial (`harness.trials.acquisition.run_acquisition`)."""
-    from suctionbench.harness.logs.mcap import FrameBuffer, scene_description
+    from suctionbench.harness.logs.frames import FrameBuffer, scene_description
     from suctionbench.harness.trials.acquisition import build_scene, run_acquisition
 
     buffer = None
