@@ -3,7 +3,10 @@
 Adapters translate; they hold no physics. Every force law lives in `harness.physics` and every
 hand law in `harness.model.hand`, and reaches the engine through `set_joint_torques` and
 `apply_force`.
-Callers never see an engine handle and never branch on the engine.
+Callers never see an engine handle and never branch on the engine. What every adapter does the
+same way, whatever the engine, is written once here: `AdapterBase` (solver settings merged and
+checked, reported with the time step) and `lookup`/`unknown_name` (the error for an unknown
+body or link name).
 
 Conventions shared by all adapters:
     * world frame = grasp frame (`harness.model.scene`); SI units; quaternions are (w, x, y, z);
@@ -18,11 +21,14 @@ Conventions shared by all adapters:
 
 from __future__ import annotations
 
-from typing import Any, ClassVar, Protocol, runtime_checkable
+from collections.abc import Iterable, Mapping
+from typing import Any, ClassVar, Protocol, TypeVar, runtime_checkable
 
 import numpy as np
 
 from suctionbench.harness.model.scene import BodyState, Capabilities, Contact, Scene
+
+T = TypeVar("T")
 
 
 class DivergenceError(RuntimeError):
@@ -98,6 +104,53 @@ class EngineAdapter(Protocol):
 
     def diverged(self) -> bool:
         """True when the state holds NaN or inf or runs away."""
+
+
+class AdapterBase:
+    """The engine-independent part of every adapter: its solver settings and name look-ups.
+
+    A subclass sets `name`, `DEFAULT_SOLVER` (every setting with its default) and
+    `SOLVER_CHOICES` (setting -> its valid values), and calls `super().__init__(solver)` before
+    anything engine-specific. `_scene` is the built scene (None before `build`).
+    """
+
+    name: ClassVar[str]
+    DEFAULT_SOLVER: ClassVar[dict[str, Any]] = {}
+    SOLVER_CHOICES: ClassVar[dict[str, Any]] = {}
+
+    def __init__(self, solver: dict[str, Any] | None = None):
+        overrides = dict(solver or {})
+        unknown = sorted(set(overrides) - set(self.DEFAULT_SOLVER))
+        if unknown:
+            raise ValueError(
+                f"unknown {self.name} solver setting(s) {unknown}; "
+                f"valid: {', '.join(self.DEFAULT_SOLVER)}"
+            )
+        self._solver = {**self.DEFAULT_SOLVER, **overrides}
+        for key, valid in self.SOLVER_CHOICES.items():
+            if self._solver[key] not in valid:
+                raise ValueError(f"solver {key}={self._solver[key]!r}; valid: {', '.join(valid)}")
+        self._scene: Scene | None = None
+
+    def solver_settings(self) -> dict[str, Any]:
+        """The solver settings in use (defaults merged with overrides), plus the time step."""
+        settings = dict(self._solver)
+        if self._scene is not None:
+            settings["timestep_s"] = self._scene.timestep_s
+        return settings
+
+
+def unknown_name(what: str, name: str, known: Iterable[str]) -> KeyError:
+    """The error for a name an adapter does not know: what it should be, and the valid names."""
+    return KeyError(f"no {what} {name!r}; valid: {', '.join(known)}")
+
+
+def lookup(table: Mapping[str, T], name: str, what: str = "body") -> T:
+    """`table[name]`, or the `unknown_name` error listing the table's names."""
+    try:
+        return table[name]
+    except KeyError:
+        raise unknown_name(what, name, table) from None
 
 
 def resolve(spec: str) -> type:

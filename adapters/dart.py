@@ -42,6 +42,7 @@ from typing import Any, ClassVar
 import dartpy as dart
 import numpy as np
 
+from suctionbench.adapters.base import AdapterBase, lookup, unknown_name
 from suctionbench.harness.model.geometry import quat_to_matrix
 from suctionbench.harness.model.scene import BodyState, Capabilities, Contact, Scene
 
@@ -94,7 +95,7 @@ def _add_shape(node, shape, name: str, tf: dart.math.Isometry3):
     return sn
 
 
-class DartAdapter:
+class DartAdapter(AdapterBase):
     """DART world: the URDF hand (fixed base) plus one skeleton per scene body."""
 
     name: ClassVar[str] = "dart"
@@ -103,26 +104,13 @@ class DartAdapter:
         "lcp_solver": "dantzig",
         "split_impulse": False,
     }
+    SOLVER_CHOICES: ClassVar[dict[str, Any]] = {
+        "collision_detector": _DETECTORS,
+        "lcp_solver": _LCP_SOLVERS,
+    }
 
     def __init__(self, solver: dict | None = None):
-        overrides = dict(solver or {})
-        unknown = sorted(set(overrides) - set(self.DEFAULT_SOLVER))
-        if unknown:
-            raise ValueError(
-                f"unknown DART solver setting(s) {unknown}; valid: {sorted(self.DEFAULT_SOLVER)}"
-            )
-        self._solver = {**self.DEFAULT_SOLVER, **overrides}
-        if self._solver["collision_detector"] not in _DETECTORS:
-            raise ValueError(
-                f"unknown collision_detector {self._solver['collision_detector']!r}; "
-                f"valid: {', '.join(_DETECTORS)}"
-            )
-        if self._solver["lcp_solver"] not in _LCP_SOLVERS:
-            raise ValueError(
-                f"unknown lcp_solver {self._solver['lcp_solver']!r}; "
-                f"valid: {', '.join(_LCP_SOLVERS)}"
-            )
-        self._scene: Scene | None = None
+        super().__init__(solver)
         self._world = None
 
     # ------------------------------------------------------------------ build
@@ -346,13 +334,6 @@ class DartAdapter:
         """The dartpy version string."""
         return dart.__version__
 
-    def solver_settings(self) -> dict[str, Any]:
-        """The solver settings in use, plus the time step."""
-        settings = dict(self._solver)
-        if self._scene is not None:
-            settings["timestep_s"] = self._scene.timestep_s
-        return settings
-
     def capabilities(self) -> Capabilities:
         """What DART does natively."""
         cone = "cone (NSGS)" if self._solver["lcp_solver"] == "nsgs" else "pyramid (boxed LCP)"
@@ -390,7 +371,7 @@ class DartAdapter:
 
     def _link_node(self, name: str):
         if self._hand is None or name not in self._link_names:
-            raise KeyError(f"no hand link {name!r}; links: {list(self.link_names())}")
+            raise unknown_name("hand link", name, self.link_names())
         return self._force_nodes[name]
 
     @staticmethod
@@ -401,17 +382,11 @@ class DartAdapter:
 
     # ---------------------------------------------------------------- bodies
 
-    def _body(self, name: str):
-        try:
-            return self._body_nodes[name]
-        except KeyError:
-            raise KeyError(f"no body {name!r}; bodies: {list(self._body_nodes)}") from None
-
     def body_state(self, name: str) -> BodyState:
         """COM position, quaternion (w, x, y, z), COM velocity and world angular velocity."""
         joint = self._free_joints.get(name)
         if joint is None:
-            node = self._body(name)  # fixed (or unknown): read the frame, twist is zero
+            node = lookup(self._body_nodes, name)  # fixed (or unknown): the frame, no twist
             tf = node.getTransform()
             return BodyState(tf.translation(), tf.quaternion().wxyz(), np.zeros(3), np.zeros(3))
         # FreeJoint coordinates in dartpy 6.20: positions [rotation vector, world position of the
@@ -426,7 +401,7 @@ class DartAdapter:
 
     def set_body_state(self, name: str, state: BodyState) -> None:
         """Teleport a free body: pose, COM velocity and world angular velocity."""
-        self._body(name)
+        lookup(self._body_nodes, name)
         joint = self._free_joints.get(name)
         if joint is None:
             raise ValueError(f"body {name!r} is fixed; only free bodies can be set")
@@ -446,9 +421,7 @@ class DartAdapter:
         try:
             node = self._force_nodes[target]
         except KeyError:
-            raise KeyError(
-                f"no body or hand link {target!r}; known: {list(self._force_nodes)}"
-            ) from None
+            raise unknown_name("body or hand link", target, self._force_nodes) from None
         node.addExtForce(force_n, point_m, False, False)
         if torque_nm is not None:
             node.addExtTorque(torque_nm, False)
@@ -485,7 +458,7 @@ class DartAdapter:
         """Set the pair's μ on every shape that faces that pair (both sides: min rule exact)."""
         for name in (body_a, body_b):
             if name not in self._groups:
-                raise KeyError(f"no body {name!r}; valid: {sorted(self._groups)}")
+                raise unknown_name("body", name, sorted(self._groups))
         for aspect in self._pair_aspects.get(frozenset((body_a, body_b)), ()):
             aspect.setFrictionCoeff(float(mu))
 

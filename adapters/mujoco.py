@@ -45,6 +45,7 @@ from typing import Any, ClassVar
 import mujoco
 import numpy as np
 
+from suctionbench.adapters.base import AdapterBase, lookup, unknown_name
 from suctionbench.harness.model.scene import BodyState, Capabilities, Contact, Scene
 
 _MAX_LINEAR_SPEED_MS = 100.0
@@ -74,13 +75,7 @@ _BAD_STATE_WARNINGS = (
 _HAND = "hand"
 
 
-def _choice(key: str, value: Any, table: dict[str, Any]) -> Any:
-    if value not in table:
-        raise ValueError(f"solver {key}={value!r}; valid: {', '.join(table)}")
-    return table[value]
-
-
-class MujocoAdapter:
+class MujocoAdapter(AdapterBase):
     """MuJoCo behind `adapters.base.EngineAdapter`."""
 
     name: ClassVar[str] = "mujoco"
@@ -100,18 +95,14 @@ class MujocoAdapter:
         "limit_solimp": (0.99, 0.999, 0.001, 0.5, 2.0),
     }
     """Solver settings; `solver=` overrides any of these keys (module docstring: why each)."""
+    SOLVER_CHOICES: ClassVar[dict[str, Any]] = {
+        "integrator": _INTEGRATORS,
+        "cone": _CONES,
+        "solver": _SOLVERS,
+    }
 
     def __init__(self, solver: dict[str, Any] | None = None):
-        solver = dict(solver or {})
-        unknown = sorted(set(solver) - set(self.DEFAULT_SOLVER))
-        if unknown:
-            raise ValueError(
-                f"unknown MuJoCo solver keys {unknown}; valid: {', '.join(self.DEFAULT_SOLVER)}"
-            )
-        self._solver = {**self.DEFAULT_SOLVER, **solver}
-        for key, table in (("integrator", _INTEGRATORS), ("cone", _CONES), ("solver", _SOLVERS)):
-            _choice(key, self._solver[key], table)
-        self._scene: Scene | None = None
+        super().__init__(solver)
         self.model: mujoco.MjModel | None = None
         self.data: mujoco.MjData | None = None
 
@@ -415,13 +406,6 @@ class MujocoAdapter:
         """MuJoCo's version string."""
         return mujoco.__version__
 
-    def solver_settings(self) -> dict[str, Any]:
-        """Defaults merged with overrides, plus the scene's time step."""
-        out = dict(self._solver)
-        if self._scene is not None:
-            out["timestep_s"] = self._scene.timestep_s
-        return out
-
     def capabilities(self) -> Capabilities:
         """MuJoCo: soft contacts, float64 kinematics, native tendons."""
         return Capabilities(
@@ -469,17 +453,11 @@ class MujocoAdapter:
 
     # ------------------------------------------------------------------ bodies
 
-    def _body(self, name: str) -> tuple[int, int | None, int | None]:
-        try:
-            return self._body_index[name]
-        except KeyError:
-            raise KeyError(f"no body {name!r}; bodies: {list(self._body_index)}") from None
-
     def body_state(self, name: str) -> BodyState:
         """COM position, quaternion (w, x, y, z), COM velocity and world angular velocity."""
         views = self._body_views.get(name)
         if views is None:
-            bid, _, _ = self._body(name)  # a fixed body (or KeyError naming the bodies)
+            bid, _, _ = lookup(self._body_index, name)  # a fixed body (or KeyError: the bodies)
             zero = np.zeros(3)
             return BodyState(self._xipos[bid].copy(), self._xquat[bid].copy(), zero, zero.copy())
         com, quat, lin, rot, ang_local = views
@@ -489,7 +467,7 @@ class MujocoAdapter:
 
     def set_body_state(self, name: str, state: BodyState) -> None:
         """Teleport a free body: pose and twist (world angular velocity), then `mj_step1`."""
-        bid, qa, da = self._body(name)
+        bid, qa, da = lookup(self._body_index, name)
         if qa is None:
             raise ValueError(f"body {name!r} is fixed: it cannot be moved")
         quat = np.asarray(state.quat_wxyz, dtype=float)
@@ -517,9 +495,7 @@ class MujocoAdapter:
         try:
             bid = self._target_id[target]
         except KeyError:
-            raise KeyError(
-                f"unknown target {target!r}; valid: {', '.join(self._target_id)}"
-            ) from None
+            raise unknown_name("body or hand link", target, self._target_id) from None
         # pybind converts lists and other dtypes itself: no np.asarray here (0.1 µs each).
         mujoco.mj_applyFT(
             self.model,

@@ -57,6 +57,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
+from suctionbench.adapters.base import AdapterBase, lookup, unknown_name
 from suctionbench.harness.model.scene import (
     BodySpec,
     BodyState,
@@ -122,7 +123,7 @@ def _rotations_xyzw(quats) -> np.ndarray:
     return np.array([m(q) for q in quats]).reshape(-1, 3, 3)
 
 
-class PybulletAdapter:
+class PybulletAdapter(AdapterBase):
     """PyBullet 3.x seen through harness types (see the module docstring for the quirks)."""
 
     name: ClassVar[str] = "pybullet"
@@ -136,15 +137,8 @@ class PybulletAdapter:
     }
 
     def __init__(self, solver: dict[str, Any] | None = None):
-        unknown = sorted(set(solver or {}) - set(self.DEFAULT_SOLVER))
-        if unknown:
-            raise ValueError(
-                f"unknown pybullet solver setting(s) {unknown}; valid: "
-                f"{', '.join(self.DEFAULT_SOLVER)}"
-            )
-        self._solver = {**self.DEFAULT_SOLVER, **(solver or {})}
+        super().__init__(solver)
         self._cid = pybullet.connect(pybullet.DIRECT)
-        self._scene: Scene | None = None
         self._steps = 0
         self._dt = 0.0
 
@@ -591,7 +585,7 @@ class PybulletAdapter:
         try:
             idx = [self._link_index[n] for n in names]
         except KeyError as exc:
-            raise KeyError(f"no hand link {exc.args[0]!r}; links: {self.link_names()}") from None
+            raise unknown_name("hand link", exc.args[0], self.link_names()) from None
         pos = np.empty((len(idx), 3))
         rot = np.empty((len(idx), 3, 3))
         moving = [k for k, i in enumerate(idx) if i >= 0]
@@ -612,15 +606,9 @@ class PybulletAdapter:
 
     # -- bodies ----------------------------------------------------------------------------
 
-    def _uid(self, name: str) -> int:
-        try:
-            return self._body_uid[name]
-        except KeyError:
-            raise KeyError(f"no body {name!r}; bodies: {list(self._body_uid)}") from None
-
     def body_state(self, name: str) -> BodyState:
         """Pose and COM twist of a scene body (angular velocity in the world frame)."""
-        uid = self._uid(name)
+        uid = lookup(self._body_uid, name)
         pos, orn = self._base_pose_call(uid)
         lin, ang = self._base_vel_call(uid)
         return BodyState(
@@ -632,7 +620,7 @@ class PybulletAdapter:
 
     def set_body_state(self, name: str, state: BodyState) -> None:
         """Teleport a body (pose and twist); a fixed body keeps zero velocity."""
-        uid = self._uid(name)
+        uid = lookup(self._body_uid, name)
         cid = self._cid
         pybullet.resetBasePositionAndOrientation(
             uid,
@@ -666,10 +654,8 @@ class PybulletAdapter:
         else:
             link = self._link_index.get(target)
             if link is None:
-                raise KeyError(
-                    f"no body or hand link {target!r}; bodies: {list(self._body_uid)}, "
-                    f"links: {self.link_names()}"
-                )
+                known = [*self._body_uid, *self.link_names()]
+                raise unknown_name("body or hand link", target, known)
             uid = self._hand
         frame = pybullet.WORLD_FRAME
         self._force_call(uid, link, _as_list(force_n), _as_list(point_m), frame)

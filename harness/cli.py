@@ -11,6 +11,7 @@ import json
 import math
 import sys
 from pathlib import Path
+from typing import Any
 
 from suctionbench.adapters import ENGINES, engine_version
 
@@ -165,14 +166,7 @@ def _cmd_run(args) -> int:
         raise BadInput(str(exc).splitlines()[0]) from None
     out = Path(args.out) if args.out else Path("results/runs") / experiment.name
     table = run_experiment(
-        experiment,
-        out,
-        engines=args.engines,
-        workers=args.workers,
-        executor=args.executor,
-        scheduler=args.scheduler,
-        record=args.record,
-        profile=args.profile,
+        experiment, out, record=args.record, profile=args.profile, **_execution(args)
     )
     if table is None:
         return EXIT_ENGINE
@@ -189,14 +183,7 @@ def _cmd_check(args) -> int:
 def _cmd_reproduce(args) -> int:
     from suctionbench.harness.reproduce import reproduce
 
-    return reproduce(
-        profile=args.profile,
-        engines=args.engines,
-        out=args.out,
-        workers=args.workers,
-        executor=args.executor,
-        scheduler=args.scheduler,
-    )
+    return reproduce(profile=args.profile, out=args.out, **_execution(args))
 
 
 def _add_execution_args(parser) -> None:
@@ -215,6 +202,16 @@ def _add_execution_args(parser) -> None:
         "--scheduler", default=None, help="Dask scheduler address (default: a LocalCluster)"
     )
     parser.add_argument("--out", default=None, help="output directory")
+
+
+def _execution(args) -> dict[str, Any]:
+    """Where and how to run, from `_add_execution_args`'s options: keywords of both runners."""
+    return {
+        "engines": args.engines,
+        "workers": args.workers,
+        "executor": args.executor,
+        "scheduler": args.scheduler,
+    }
 
 
 def version_text() -> str:

@@ -61,6 +61,20 @@ def _bernoulli_coefficient(
     return q * q * rho * np.log(d2 / d1) / (4.0 * np.pi)
 
 
+def _pump_inputs(
+    q_max: ArrayLike, f_max: ArrayLike, d1: ArrayLike, d2: ArrayLike, rho: ArrayLike
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """The checked inputs of eqs. (5)-(6): (k of eq. (2) at Q_max [N m^2], F_max [N]).
+
+    Raises:
+        ValueError: On negative pump values, rho <= 0 or a geometry without 0 < d1 < d2.
+    """
+    q, f = as_float(q_max), as_float(f_max)
+    _check_non_negative("max_flow_m3s", q)
+    _check_non_negative("max_force_n", f)
+    return _bernoulli_coefficient(q, d1, d2, rho), f
+
+
 def bernoulli_force(
     flow_m3s: ArrayLike,
     gap_m: ArrayLike,
@@ -128,22 +142,18 @@ def transition_distance(
     ``Q_max > 0`` gives ``inf`` (the Bernoulli branch is never reached).
 
     Args:
-        max_flow_m3s: Free-flow pump rate Q_max [m^3/s], >= 0.
-        max_force_n: Blocked-orifice pull-off force F_max [N], >= 0.
-        orifice_diameter_m: Orifice diameter d1 [m], > 0.
-        pad_width_m: Fingertip pad width d2 [m], > d1.
-        density_kgm3: Fluid density rho [kg/m^3].
+        max_flow_m3s, max_force_n, orifice_diameter_m, pad_width_m, density_kgm3: the pump and
+            pad inputs of :func:`suction_force` (the same units and ranges).
 
     Returns:
         Transition distance delta_t [m].
 
     Raises:
-        ValueError: On negative pump values, rho <= 0 or a geometry without 0 < d1 < d2.
+        ValueError: As :func:`suction_force`.
     """
-    q, f_max = as_float(max_flow_m3s), as_float(max_force_n)
-    _check_non_negative("max_flow_m3s", q)
-    _check_non_negative("max_force_n", f_max)
-    k = _bernoulli_coefficient(q, orifice_diameter_m, pad_width_m, density_kgm3)
+    k, f_max = _pump_inputs(
+        max_flow_m3s, max_force_n, orifice_diameter_m, pad_width_m, density_kgm3
+    )
     return result(_transition_from_coefficient(k, f_max))
 
 
@@ -191,10 +201,9 @@ def suction_force(
         ValueError: On negative pump values, rho <= 0 or a geometry without 0 < d1 < d2.
     """
     gap = as_float(gap_m)
-    q, f_max = as_float(max_flow_m3s), as_float(max_force_n)
-    _check_non_negative("max_flow_m3s", q)
-    _check_non_negative("max_force_n", f_max)
-    k = _bernoulli_coefficient(q, orifice_diameter_m, pad_width_m, density_kgm3)
+    k, f_max = _pump_inputs(
+        max_flow_m3s, max_force_n, orifice_diameter_m, pad_width_m, density_kgm3
+    )
     active = (k > 0.0) & (f_max > 0.0)  # a pump without flow or pressure gives no suction
     delta_t = _transition_from_coefficient(k, f_max)
     far = gap >= delta_t
@@ -324,29 +333,24 @@ class SuctionModel:
             raise ValueError(f"density_kgm3 must be finite and > 0, got {density!r}")
         object.__setattr__(self, "density_kgm3", density)
 
+    def inputs(self) -> dict[str, float]:
+        """Q_max, F_max, d1, d2 and rho, as the keywords of eqs. (5) and (6)'s functions."""
+        return {
+            "max_flow_m3s": self.pump.max_flow_m3s,
+            "max_force_n": self.pump.max_force_n,
+            "orifice_diameter_m": self.orifice.diameter_m,
+            "pad_width_m": self.orifice.pad_width_m,
+            "density_kgm3": self.density_kgm3,
+        }
+
     def force(self, gap_m: ArrayLike) -> np.float64 | NDArray[np.float64]:
         """Suction force [N] at gap ``gap_m`` [m], eq. (5)."""
-        return suction_force(
-            gap_m,
-            max_flow_m3s=self.pump.max_flow_m3s,
-            max_force_n=self.pump.max_force_n,
-            orifice_diameter_m=self.orifice.diameter_m,
-            pad_width_m=self.orifice.pad_width_m,
-            density_kgm3=self.density_kgm3,
-        )
+        return suction_force(gap_m, **self.inputs())
 
     @property
     def transition_distance_m(self) -> float:
         """Transition gap delta_t [m], eq. (6)."""
-        return float(
-            transition_distance(
-                max_flow_m3s=self.pump.max_flow_m3s,
-                max_force_n=self.pump.max_force_n,
-                orifice_diameter_m=self.orifice.diameter_m,
-                pad_width_m=self.orifice.pad_width_m,
-                density_kgm3=self.density_kgm3,
-            )
-        )
+        return float(transition_distance(**self.inputs()))
 
     def law(self) -> SuctionLaw:
         """Eq. (5) with its coefficients worked out once, for the per-step loop."""

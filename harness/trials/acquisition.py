@@ -20,6 +20,7 @@ Success (the grasp region of Figs. 7-11) is `power_grasp` or `two_finger_grasp`:
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from dataclasses import asdict, dataclass, field
@@ -33,7 +34,9 @@ from suctionbench.harness.model.hand_model import FINGERS, hand_spec
 from suctionbench.harness.model.scene import PairFriction, Scene
 from suctionbench.harness.model.water import WaterForces
 from suctionbench.harness.physics import Orifice, Pump, SuctionModel, friction_coefficient
+from suctionbench.harness.trials import rig
 from suctionbench.harness.trials.divergence import blew_up
+from suctionbench.harness.trials.stepping import Stop, diverged_at, run_steps
 
 CONDITIONS = ("no_hydro", "drag", "drag_suction")
 OUTCOMES = ("power_grasp", "two_finger_grasp", "pinch", "pushed_away", "missed", "diverged")
@@ -102,10 +105,7 @@ class AcquisitionTrial:
 
     def suction_model(self) -> SuctionModel | None:
         """The fingertip suction law of this trial, None without suction."""
-        if self.condition != "drag_suction":
-            return None
-        pump = Pump(self.max_flow_m3s, self.max_force_n).scaled(self.pump_scale)
-        return SuctionModel(pump, Orifice(self.orifice_diameter_m, self.pad_width_m))
+        return rig.suction_model(self) if self.condition == "drag_suction" else None
 
 
 @dataclass
@@ -251,86 +251,110 @@ class HarnessHooks:
 
 def prepare(trial: AcquisitionTrial):
     """Build the engine for a trial, open the hand, and make its per-step hooks."""
-    from suctionbench.adapters import make_adapter
-
     scene, hand = build_scene(trial)
-    adapter = make_adapter(trial.engine, dict(trial.solver) or None)
-    adapter.build(scene)
+    adapter = rig.build_engine(trial, scene)
     adapter.set_joint_state(np.asarray(hand.joint_lower_rad), np.zeros(len(hand.joint_names)))
     return adapter, HarnessHooks(trial, adapter, scene, hand)
+
+
+class _ContactSamples:
+    """The `after` hook of an acquisition trial: one contact sample (module docstring).
+
+    Taken every 10 steps and at every step of the final 0.1 s: the object's state before the
+    step is checked for a blow-up, then the tendon excursions (for the closing time), the
+    fingertip speed, and the links touching the object (those of the final window decide the
+    outcome).
+    """
+
+    def __init__(self, adapter, hooks: HarnessHooks, dt_s: float, final_from_step: int):
+        self.adapter = adapter
+        self.hooks = hooks
+        self.dt_s = dt_s
+        self.final_from_step = final_from_step
+        self.start_m = np.asarray(hooks.scene.body("object").position_m)
+        self.ever_touched = False
+        self.touching: dict[str, set[str]] = {}
+        self.palm = False
+        self.excursions: list[tuple[float, np.ndarray]] = []
+        self.peak_tip_speed_ms = 0.0
+        self._last_tips, self._last_tip_step = None, 0
+
+    def __call__(self, step: int, t: float, inputs, _after) -> Stop | None:
+        adapter, hooks = self.adapter, self.hooks
+        state, q = inputs  # the hooks' reading, before the step (the loop watches no body)
+        if blew_up(adapter, state, self.start_m):
+            return diverged_at(t)
+        self.excursions.append((t, hooks.tendon.routing @ (q - hooks.q_open)))
+        tips = adapter.frame_poses()[0]
+        if self._last_tips is not None:
+            speed = float(np.sqrt(((tips - self._last_tips) ** 2).sum(axis=1).max()))
+            self.peak_tip_speed_ms = max(
+                self.peak_tip_speed_ms, speed / ((step - self._last_tip_step) * self.dt_s)
+            )
+        self._last_tips, self._last_tip_step = tips.copy(), step
+        contacts = _object_contacts(adapter.contacts())
+        if contacts:
+            self.ever_touched = self.ever_touched or any(_finger_of(c) for c in contacts)
+        if step >= self.final_from_step:
+            for link in contacts:
+                finger = _finger_of(link)
+                if finger is not None:
+                    self.touching.setdefault(finger, set()).add(link)
+                elif link == "palm":
+                    self.palm = True
+        return None
+
+
+def _recorded(hooks: HarnessHooks, recorder):
+    """The hooks followed by the recorder's sample of the step (`harness.logs.mcap`)."""
+    adapter, water = hooks.adapter, hooks.water
+
+    def before(t: float):
+        state, q = inputs = hooks(t)
+        recorder.record(t, adapter, state, water)
+        return inputs
+
+    return before
 
 
 def run_acquisition(trial: AcquisitionTrial, recorder=None) -> TrialResult:
     """Run one acquisition trial; never raises for a simulation that blows up."""
     wall_start = time.perf_counter()
     adapter, hooks = prepare(trial)
-    tendon, water = hooks.tendon, hooks.water
     dt = trial.timestep_s
     n_steps = int(round((trial.close_time_s + trial.hold_time_s) / dt))
     final_window = int(round(_FINAL_WINDOW_S / dt))
-    start = np.asarray(hooks.scene.body("object").position_m)
-    ever_touched = False
-    touching: dict[str, set[str]] = {}
-    palm = False
-    excursions: list[tuple[float, np.ndarray]] = []
-    last_tips, last_tip_step, peak_tip_speed = None, 0, 0.0
-    diverged = False
-    message = ""
-    step = 0
-    try:
-        for step in range(n_steps):
-            t = step * dt
-            state, q = hooks(t)
-            if recorder is not None:
-                recorder.record(t, adapter, state, water)
-            adapter.step()
-            if step % _CONTACT_SAMPLE_STEPS == 0 or step >= n_steps - final_window:
-                if blew_up(adapter, state, start):
-                    diverged = True
-                    message = f"diverged at t = {t:.3f} s"
-                    break
-                excursions.append((t, tendon.routing @ (q - hooks.q_open)))
-                tips = adapter.frame_poses()[0]
-                if last_tips is not None:
-                    speed = float(np.sqrt(((tips - last_tips) ** 2).sum(axis=1).max()))
-                    peak_tip_speed = max(peak_tip_speed, speed / ((step - last_tip_step) * dt))
-                last_tips, last_tip_step = tips.copy(), step
-                contacts = _object_contacts(adapter.contacts())
-                if contacts:
-                    ever_touched = ever_touched or any(_finger_of(c) for c in contacts)
-                if step >= n_steps - final_window:
-                    for link in contacts:
-                        finger = _finger_of(link)
-                        if finger is not None:
-                            touching.setdefault(finger, set()).add(link)
-                        elif link == "palm":
-                            palm = True
-    except (FloatingPointError, ValueError, RuntimeError) as exc:
-        diverged = True
-        message = f"engine failure at step {step}: {exc}"
+    samples = _ContactSamples(adapter, hooks, dt, n_steps - final_window)
+    run = run_steps(
+        adapter,
+        n_steps,
+        dt,
+        hooks if recorder is None else _recorded(hooks, recorder),
+        samples,
+        sample_every=_CONTACT_SAMPLE_STEPS,
+        final_steps=final_window,
+    )
+    if run.steps == 0:  # close + hold under half a step: no step ran, the row counts one
+        run = dataclasses.replace(run, last_step=0)
     final = adapter.body_state("object")
     speed = float(np.linalg.norm(final.linear_velocity_ms))
-    if not np.all(np.isfinite(final.position_m)):
-        diverged = True
-    outcome = classify(diverged, speed < _REST_SPEED_MS, touching, palm, ever_touched)
-    counts = {finger: len(touching.get(finger, ())) for finger in FINGERS}
+    diverged = run.diverged or not np.all(np.isfinite(final.position_m))
+    touching = samples.touching
+    outcome = classify(
+        diverged, speed < _REST_SPEED_MS, touching, samples.palm, samples.ever_touched
+    )
     return TrialResult(
         outcome=outcome,
         success=outcome in SUCCESS,
-        sim_time_s=(step + 1) * dt,
-        steps=step + 1,
-        wall_time_s=time.perf_counter() - wall_start,
         final_position_m=[float(x) for x in final.position_m],
-        finger_contacts=counts,
-        palm_contact=palm,
+        finger_contacts={finger: len(touching.get(finger, ())) for finger in FINGERS},
+        palm_contact=samples.palm,
         peak_suction_n=hooks.peak_suction_n,
         peak_drag_n=hooks.peak_drag_n,
-        engine_version=adapter.engine_version(),
-        solver_settings=adapter.solver_settings(),
-        closing_time_s=_closing_time(excursions),
-        peak_fingertip_speed_ms=peak_tip_speed,
-        max_tension_n=tendon.max_tension_n,
-        message=message,
+        closing_time_s=_closing_time(samples.excursions),
+        peak_fingertip_speed_ms=samples.peak_tip_speed_ms,
+        max_tension_n=hooks.tendon.max_tension_n,
+        **run.columns(adapter, wall_start),
     )
 
 

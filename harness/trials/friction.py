@@ -50,7 +50,8 @@ from suctionbench.harness.physics import (
     Pump,
     friction_coefficient,
 )
-from suctionbench.harness.trials.divergence import blew_up
+from suctionbench.harness.trials import rig
+from suctionbench.harness.trials.stepping import Stop, run_steps
 
 OUTCOMES = ("slid", "no_slip", "diverged")
 
@@ -183,80 +184,84 @@ def _crossing(prev: float, cur: float, threshold: float) -> float:
     return float(np.clip((threshold - prev) / (cur - prev), 0.0, 1.0))
 
 
+class _Pull:
+    """The per-step hooks of a friction test: the press and the pull F_t at the pad's COM, then
+    the pad's read-back, the slip detection and the switch to the dynamic μ (module docstring)."""
+
+    def __init__(self, trial: FrictionTrial, adapter, scene: Scene):
+        self.trial = trial
+        self.adapter = adapter
+        self.dt_s = trial.timestep_s
+        self.start_m = np.asarray(scene.body(_PAD).position_m, dtype=float)
+        self.force = np.zeros(3)
+        self.force[2] = -trial.normal_force_n  # the rig's press plus the sealed orifice's suction
+        self.times: list[float] = []  # start of each step
+        self.pulls: list[float] = []  # F_t applied during the step
+        self.vx: list[float] = [0.0]  # pad x velocity at each step's start (and after the last)
+        self.slip_time_s = math.nan
+        self.slip_step = -1
+        self.travel_m = 0.0
+        self._prev_speed = self._prev_disp = 0.0
+
+    def before(self, t: float) -> float:
+        """Press and pull the pad at its COM; returns the pull F_t [N]."""
+        f_t = self.trial.ramp_rate_ns * t
+        state = self.adapter.body_state(_PAD)
+        self.force[0] = f_t
+        self.adapter.apply_force(_PAD, self.force, state.position_m)
+        return f_t
+
+    def after(self, step: int, t: float, f_t: float, pad) -> Stop | None:
+        """Record the step and detect slip; stops at the travel limit or the window's end."""
+        dt, trial = self.dt_s, self.trial
+        p = np.asarray(pad.position_m) - self.start_m
+        v = np.asarray(pad.linear_velocity_ms)
+        self.times.append(t)
+        self.pulls.append(f_t)
+        self.vx.append(float(v[0]))
+        speed = math.hypot(v[0], v[1])
+        travel = self.travel_m = math.hypot(p[0], p[1])
+        if self.slip_step < 0 and (speed > SLIP_SPEED_MS or travel > SLIP_DISPLACEMENT_M):
+            frac = min(
+                _crossing(self._prev_speed, speed, SLIP_SPEED_MS) if speed > SLIP_SPEED_MS else 1.0,
+                _crossing(self._prev_disp, travel, SLIP_DISPLACEMENT_M)
+                if travel > SLIP_DISPLACEMENT_M
+                else 1.0,
+            )
+            self.slip_time_s = t + frac * dt
+            self.slip_step = step
+            self.adapter.set_pair_friction(_PAD, _PLATE, trial.mu_dynamic)
+        self._prev_speed, self._prev_disp = speed, travel
+        if self.slip_step >= 0 and (
+            travel >= TRAVEL_LIMIT_M or t + dt >= self.slip_time_s + trial.window_end_s
+        ):
+            return Stop("slid")
+        return None
+
+
 def run_friction(trial: FrictionTrial) -> FrictionResult:
     """Run one friction test; never raises for a simulation that blows up (`diverged`)."""
-    from suctionbench.adapters import make_adapter
-
     wall_start = time.perf_counter()
     scene = build_scene(trial)
-    adapter = make_adapter(trial.engine, dict(trial.solver) or None)
-    adapter.build(scene)
+    adapter = rig.build_engine(trial, scene)
     dt = trial.timestep_s
     normal = trial.normal_force_n
     mass = scene.body(_PAD).mass_kg
     mu_s, mu_d = trial.mu_static, trial.mu_dynamic
     suction = trial.suction_force_n
-    press = normal - suction
     t_limit = mu_s * normal / trial.ramp_rate_ns + trial.extra_time_s
     n_steps = int(math.ceil(t_limit / dt))
-    start = np.asarray(scene.body(_PAD).position_m, dtype=float)
-    force = np.zeros(3)
-    force[2] = -normal  # the rig's press plus the sealed orifice's suction, both at the COM
-
-    times: list[float] = []  # start of each step
-    pulls: list[float] = []  # F_t applied during the step
-    vx: list[float] = [0.0]  # pad x velocity at the start of each step (and after the last)
-    slip_time = math.nan
-    slip_step = -1
-    prev_speed = prev_disp = 0.0
-    travel = 0.0
-    outcome, message = "no_slip", ""
-    step = -1
-    try:
-        for step in range(n_steps):
-            t = step * dt
-            f_t = trial.ramp_rate_ns * t
-            state = adapter.body_state(_PAD)
-            force[0] = f_t
-            adapter.apply_force(_PAD, force, state.position_m)
-            adapter.step()
-            after = adapter.body_state(_PAD)
-            p = np.asarray(after.position_m) - start
-            v = np.asarray(after.linear_velocity_ms)
-            if blew_up(adapter, after, start):
-                outcome, message = "diverged", f"diverged at t = {t + dt:.3f} s"
-                break
-            times.append(t)
-            pulls.append(f_t)
-            vx.append(float(v[0]))
-            speed = math.hypot(v[0], v[1])
-            travel = math.hypot(p[0], p[1])
-            if slip_step < 0 and (speed > SLIP_SPEED_MS or travel > SLIP_DISPLACEMENT_M):
-                frac = min(
-                    _crossing(prev_speed, speed, SLIP_SPEED_MS) if speed > SLIP_SPEED_MS else 1.0,
-                    _crossing(prev_disp, travel, SLIP_DISPLACEMENT_M)
-                    if travel > SLIP_DISPLACEMENT_M
-                    else 1.0,
-                )
-                slip_time = t + frac * dt
-                slip_step = step
-                adapter.set_pair_friction(_PAD, _PLATE, mu_d)
-                outcome = "slid"
-            prev_speed, prev_disp = speed, travel
-            if slip_step >= 0 and (
-                travel >= TRAVEL_LIMIT_M or t + dt >= slip_time + trial.window_end_s
-            ):
-                break
-    except (FloatingPointError, ValueError, RuntimeError) as exc:
-        outcome, message = "diverged", f"engine failure at step {step}: {exc}"
-
+    pull = _Pull(trial, adapter, scene)
+    run = run_steps(adapter, n_steps, dt, pull.before, pull.after, watch=_PAD, start_m=pull.start_m)
+    outcome = run.outcome("slid" if pull.slip_step >= 0 else "no_slip")
+    slip_time = pull.slip_time_s
     breakaway = sliding = math.nan
     samples = 0
     if outcome == "slid":
         breakaway = trial.ramp_rate_ns * slip_time / normal
-        t_arr = np.asarray(times)
-        f_arr = np.asarray(pulls)
-        accel = np.diff(np.asarray(vx)) / dt
+        t_arr = np.asarray(pull.times)
+        f_arr = np.asarray(pull.pulls)
+        accel = np.diff(np.asarray(pull.vx)) / dt
         lo = slip_time + trial.window_start_s
         hi = slip_time + trial.window_end_s
         window = (t_arr >= lo) & (t_arr + dt <= hi + 1e-12)
@@ -267,7 +272,7 @@ def run_friction(trial: FrictionTrial) -> FrictionResult:
         material=trial.material,
         medium=trial.medium,
         normal_force_n=normal,
-        press_force_n=press,
+        press_force_n=normal - suction,
         suction_force_n=suction,
         mu_static_set=mu_s,
         mu_dynamic_set=mu_d,
@@ -276,11 +281,6 @@ def run_friction(trial: FrictionTrial) -> FrictionResult:
         slip_time_s=slip_time,
         outcome=outcome,
         sliding_samples=samples,
-        travel_m=travel,
-        sim_time_s=(step + 1) * dt,
-        steps=step + 1,
-        wall_time_s=time.perf_counter() - wall_start,
-        engine_version=adapter.engine_version(),
-        solver_settings=adapter.solver_settings(),
-        message=message,
+        travel_m=pull.travel_m,
+        **run.columns(adapter, wall_start),
     )

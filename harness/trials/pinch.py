@@ -91,7 +91,8 @@ from suctionbench.harness.physics import (
     friction_coefficient,
     pinch_squeeze_limit,
 )
-from suctionbench.harness.trials.divergence import blew_up
+from suctionbench.harness.trials import rig
+from suctionbench.harness.trials.stepping import Stop, run_steps
 
 CONDITIONS = ("no_suction", "suction")
 SUCTION_REACTIONS = ("pads", "ground")
@@ -194,10 +195,7 @@ class PinchTrial:
 
     def suction_model(self) -> SuctionModel | None:
         """The fingertip suction law, None without suction."""
-        if self.condition != "suction":
-            return None
-        pump = Pump(self.max_flow_m3s, self.max_force_n).scaled(self.pump_scale)
-        return SuctionModel(pump, Orifice(self.orifice_diameter_m, self.pad_width_m))
+        return rig.suction_model(self) if self.condition == "suction" else None
 
     @property
     def suction_force_n(self) -> float:
@@ -382,92 +380,100 @@ def _squeeze_at(trial: PinchTrial, t: float) -> float:
     )
 
 
+class _Pinch:
+    """The per-step hooks of a pinch test: the pads' squeeze and the prism's suction, then the
+    prism's read-back and the ejection rule (module docstring)."""
+
+    def __init__(self, trial: PinchTrial, adapter, scene: Scene):
+        dt = trial.timestep_s
+        self.trial = trial
+        self.adapter = adapter
+        self.drives = [
+            _PadDrive(name, com, rotation, dt)
+            for name, (com, rotation) in zip(PADS, _pad_frames(trial), strict=True)
+        ]
+        model = trial.suction_model()
+        self.water = None
+        self.target = adapter
+        if model is not None:
+            self.water = WaterForces(scene.body(_PRISM), PADS, model, drag=False)
+            if trial.suction_reaction == "ground":
+                self.target = _PrismOnly(adapter)
+        self.start_m = np.asarray(scene.body(_PRISM).position_m, dtype=float)
+        self.positions = np.zeros((2, 3))
+        self.rotations = np.zeros((2, 3, 3))
+        self.suction_sum_n = 0.0
+        self.squeezes: list[float] = []
+        self.speeds_y: list[float] = []
+        self.displacement_m = 0.0
+        self._untouched_samples = 0
+
+    def before(self, t: float) -> float:
+        """Squeeze and hold the pads, suction on the prism; returns the squeeze F_a [N]."""
+        adapter = self.adapter
+        f_a = _squeeze_at(self.trial, t)
+        for i, drive in enumerate(self.drives):
+            face, rotation = drive.apply(adapter, adapter.body_state(drive.name), f_a)
+            self.positions[i] = face
+            self.rotations[i] = rotation
+        prism = adapter.body_state(_PRISM)
+        water = self.water
+        if water is not None:
+            frames = (self.positions, self.rotations)
+            water.apply(self.target, prism, quat_to_matrix(prism.quat_wxyz), frames)
+            self.suction_sum_n += float(water.suction_n.mean())
+        return f_a
+
+    def after(self, step: int, t: float, f_a: float, prism) -> Stop | None:
+        """Record the step; an ejection (5 mm along +y, or contact lost) stops the test."""
+        p = np.asarray(prism.position_m) - self.start_m
+        v = np.asarray(prism.linear_velocity_ms)
+        self.squeezes.append(f_a)
+        self.speeds_y.append(float(v[1]))
+        self.displacement_m = float(p[1])
+        lost = False
+        if step % _CONTACT_SAMPLE_STEPS == _CONTACT_SAMPLE_STEPS - 1:
+            touching = any(_PRISM in (c.body_a, c.body_b) for c in self.adapter.contacts())
+            self._untouched_samples = 0 if touching else self._untouched_samples + 1
+            lost = self._untouched_samples >= 2
+        if self.displacement_m > EJECTION_DISPLACEMENT_M or lost:
+            in_initial = t + self.trial.timestep_s <= self.trial.initial_hold_s + 1e-12
+            return Stop(
+                "ejected_initial" if in_initial else "ejected",
+                "prism displaced 5 mm along +y" if not lost else "lost contact",
+            )
+        return None
+
+
 def run_pinch(trial: PinchTrial) -> PinchResult:
     """Run one pinch test; never raises for a simulation that blows up (`diverged`)."""
-    from suctionbench.adapters import make_adapter
-
     wall_start = time.perf_counter()
     scene = build_scene(trial)
-    adapter = make_adapter(trial.engine, dict(trial.solver) or None)
-    adapter.build(scene)
+    adapter = rig.build_engine(trial, scene)
     dt = trial.timestep_s
-    drives = [
-        _PadDrive(name, com, rotation, dt)
-        for name, (com, rotation) in zip(PADS, _pad_frames(trial), strict=True)
-    ]
-    model = trial.suction_model()
-    water = None
-    target = adapter
-    if model is not None:
-        water = WaterForces(scene.body(_PRISM), PADS, model, drag=False)
-        if trial.suction_reaction == "ground":
-            target = _PrismOnly(adapter)
+    pinch = _Pinch(trial, adapter, scene)
     ramp_s = max(trial.actuator_limit_n - trial.initial_squeeze_n, 0.0) / trial.ramp_rate_ns
     t_end = trial.initial_hold_s + ramp_s + trial.final_hold_s
     n_steps = int(round(t_end / dt))
-    start = np.asarray(scene.body(_PRISM).position_m, dtype=float)
-    positions = np.zeros((2, 3))
-    rotations = np.zeros((2, 3, 3))
-    squeezes: list[float] = []
-    speeds_y: list[float] = []
-    suction_sum = 0.0
-    untouched_samples = 0
-    ejected_at = -1
-    outcome, message = "held", ""
-    step = -1
-    displacement = 0.0
-    try:
-        for step in range(n_steps):
-            t = step * dt
-            f_a = _squeeze_at(trial, t)
-            for i, drive in enumerate(drives):
-                face, rotation = drive.apply(adapter, adapter.body_state(drive.name), f_a)
-                positions[i] = face
-                rotations[i] = rotation
-            prism = adapter.body_state(_PRISM)
-            if water is not None:
-                water.apply(target, prism, quat_to_matrix(prism.quat_wxyz), (positions, rotations))
-                suction_sum += float(water.suction_n.mean())
-            adapter.step()
-            after = adapter.body_state(_PRISM)
-            p = np.asarray(after.position_m) - start
-            v = np.asarray(after.linear_velocity_ms)
-            if blew_up(adapter, after, start):
-                outcome, message = "diverged", f"diverged at t = {t + dt:.3f} s"
-                break
-            squeezes.append(f_a)
-            speeds_y.append(float(v[1]))
-            displacement = float(p[1])
-            lost = False
-            if step % _CONTACT_SAMPLE_STEPS == _CONTACT_SAMPLE_STEPS - 1:
-                touching = any(_PRISM in (c.body_a, c.body_b) for c in adapter.contacts())
-                untouched_samples = 0 if touching else untouched_samples + 1
-                lost = untouched_samples >= 2
-            if displacement > EJECTION_DISPLACEMENT_M or lost:
-                ejected_at = step
-                in_initial = t + dt <= trial.initial_hold_s + 1e-12
-                outcome = "ejected_initial" if in_initial else "ejected"
-                message = "prism displaced 5 mm along +y" if not lost else "lost contact"
-                break
-    except (FloatingPointError, ValueError, RuntimeError) as exc:
-        outcome, message = "diverged", f"engine failure at step {step}: {exc}"
-
+    run = run_steps(
+        adapter, n_steps, dt, pinch.before, pinch.after, watch=_PRISM, start_m=pinch.start_m
+    )
+    outcome = run.outcome("held")
     held = math.nan
     if outcome == "held":
         held = trial.actuator_limit_n
     elif outcome == "ejected":
         # The runaway began after the last calm step; began during the initial hold: initial.
-        calm = np.flatnonzero(np.asarray(speeds_y) <= RELEASE_SPEED_MS)
+        calm = np.flatnonzero(np.asarray(pinch.speeds_y) <= RELEASE_SPEED_MS)
         release = int(calm[-1]) + 1 if calm.size else 0
         if release * dt < trial.initial_hold_s:
             outcome = "ejected_initial"
         else:
-            held = float(squeezes[release - 1])
+            held = float(pinch.squeezes[release - 1])
     if outcome == "ejected_initial":
         held = 0.0
     ejected = outcome in ("ejected", "ejected_initial")
     limit, limit_full = predicted_limits(trial)
-    n_done = max(step + 1, 1)
     return PinchResult(
         vertex_angle_deg=float(trial.vertex_angle_deg),
         condition=trial.condition,
@@ -483,14 +489,9 @@ def run_pinch(trial: PinchTrial) -> PinchResult:
         outcome=outcome,
         predicted_limit_n=limit,
         predicted_limit_full_fsc_n=limit_full,
-        ejection_time_s=(ejected_at + 1) * dt if ejected else math.nan,
-        prism_displacement_m=displacement,
-        mean_suction_n=suction_sum / n_done,
-        pad_tangential_error_m=max(d.tangential_error_m for d in drives),
-        sim_time_s=(step + 1) * dt,
-        steps=step + 1,
-        wall_time_s=time.perf_counter() - wall_start,
-        engine_version=adapter.engine_version(),
-        solver_settings=adapter.solver_settings(),
-        message=message,
+        ejection_time_s=run.steps * dt if ejected else math.nan,
+        prism_displacement_m=pinch.displacement_m,
+        mean_suction_n=pinch.suction_sum_n / max(run.steps, 1),
+        pad_tangential_error_m=max(d.tangential_error_m for d in pinch.drives),
+        **run.columns(adapter, wall_start),
     )

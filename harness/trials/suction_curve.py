@@ -39,8 +39,9 @@ from suctionbench.harness.physics import (
     Pump,
     SuctionModel,
     bernoulli_force,
-    transition_distance,
 )
+from suctionbench.harness.trials import rig
+from suctionbench.harness.trials.stepping import DIVERGED, ENGINE_FAILURES
 
 OUTCOMES = ("ok", "diverged")
 MEASURED_FRAME = "left_rear_orifice"
@@ -82,8 +83,7 @@ class SuctionCurveTrial:
 
     def suction_model(self) -> SuctionModel:
         """The fingertip suction law of eq. (5) for this trial's pump and orifice."""
-        pump = Pump(self.max_flow_m3s, self.max_force_n).scaled(self.pump_scale)
-        return SuctionModel(pump, Orifice(self.orifice_diameter_m, self.pad_width_m))
+        return rig.suction_model(self)
 
 
 @dataclass
@@ -149,15 +149,7 @@ def analytic_curve(gap_m: np.ndarray, model: SuctionModel) -> AnalyticCurve:
         gap_m=gap,
         bernoulli_force_n=np.where(gap > 0.0, bernoulli, np.inf),
         simplified_force_n=np.asarray(model.force(gap), dtype=float),
-        transition_distance_m=float(
-            transition_distance(
-                pump.max_flow_m3s,
-                pump.max_force_n,
-                orifice.diameter_m,
-                orifice.pad_width_m,
-                model.density_kgm3,
-            )
-        ),
+        transition_distance_m=model.transition_distance_m,
         max_force_n=pump.max_force_n,
     )
 
@@ -209,16 +201,15 @@ class _RecordingAdapter:
 def run_suction_curve(trial: SuctionCurveTrial) -> SuctionCurveResult:
     """Run one suction step on the plate and measure the engine's force (Fig. 5).
 
-    Never raises for a simulation that blows up: the outcome is then `diverged`.
+    One step, not the trials' stepping loop (`harness.trials.stepping`): the engine's force is
+    measured across that step, and a blow-up is a non-finite m dv/dt. Never raises for a
+    simulation that blows up: the outcome is then `diverged`.
     """
-    from suctionbench.adapters import make_adapter
-
     wall_start = time.perf_counter()
     model = trial.suction_model()
     model_force = float(model.force(trial.gap_m))
     scene = build_scene(trial)
-    adapter = make_adapter(trial.engine, dict(trial.solver) or None)
-    adapter.build(scene)
+    adapter = rig.build_engine(trial, scene)
     hand = scene.hand
     zeros = np.zeros(len(hand.joint_names))
     adapter.set_joint_state(zeros, zeros.copy())
@@ -240,9 +231,9 @@ def run_suction_curve(trial: SuctionCurveTrial) -> SuctionCurveResult:
             / trial.timestep_s
         )
         if adapter.diverged() or not np.all(np.isfinite(applied)):
-            outcome, message = "diverged", "non-finite plate state after the step"
-    except (FloatingPointError, ValueError, RuntimeError) as exc:
-        outcome, message = "diverged", f"engine failure: {exc}"
+            outcome, message = DIVERGED, "non-finite plate state after the step"
+    except ENGINE_FAILURES as exc:
+        outcome, message = DIVERGED, f"engine failure: {exc}"
     intended = recorder.force_n
     intended_norm = float(np.linalg.norm(intended))
     ok = outcome == "ok"
