@@ -25,8 +25,8 @@ Quirks corrected, one line each (ENGINE_NOTES, checked on pybullet 3.2.7):
       `inertia_diag_kgm2` with `changeDynamics(localInertiaDiagonal=...)`;
     * self-collision: off (no `URDF_USE_SELF_COLLISION`): the fingers slip past each other and
       the palm never touches the proximal links;
-    * friction: Bullet multiplies the two bodies' lateral μ (`_solve_friction`); rolling and
-      spinning friction 0, restitution 0 (set explicitly);
+    * friction: Bullet multiplies the two bodies' lateral μ (per-body μ solved by
+      `adapters.friction_rules`); rolling and spinning friction 0, restitution 0 (set explicitly);
     * neutral buoyancy: world gravity is 0 in Bullet and m·g is applied at the COM of every
       free body with `neutrally_buoyant=False` each step (hand links and buoyant bodies feel
       no weight, exactly, at no per-step cost);
@@ -49,42 +49,23 @@ Defaults (`DEFAULT_SOLVER`; the time step always comes from the scene):
 
 from __future__ import annotations
 
-import math
-import os
-import sys
 from functools import partial
 from typing import Any, ClassVar
 
 import numpy as np
 
 from suctionbench.adapters.base import AdapterBase, lookup, unknown_name
-from suctionbench.harness.model.scene import (
-    BodySpec,
-    BodyState,
-    Capabilities,
-    Contact,
-    Primitive,
-    Scene,
+from suctionbench.adapters.friction_rules import per_body_mu_for_product_rule
+from suctionbench.adapters.pybullet_scene import (
+    as_list,
+    create_body,
+    frames_from_com,
+    inertial_offsets,
+    pybullet,
+    rotations_xyzw,
+    xyzw,
 )
-
-
-def _import_pybullet():
-    """Import pybullet without its "pybullet build time: ..." line, which it writes to stderr
-    at import, once in every worker process of a sweep."""
-    sys.stderr.flush()
-    saved = os.dup(2)
-    try:
-        with open(os.devnull, "w") as devnull:
-            os.dup2(devnull.fileno(), 2)
-            import pybullet as module
-    finally:
-        os.dup2(saved, 2)
-        os.close(saved)
-    return module
-
-
-pybullet = _import_pybullet()
-
+from suctionbench.harness.model.scene import BodyState, Capabilities, Contact, Scene
 
 _HAND = "hand"
 _MAX_SPEED_MS = 100.0
@@ -101,26 +82,6 @@ _ENGINE_KEYS = {
     "use_split_impulse": "useSplitImpulse",
     "max_joint_velocity_rads": None,
 }
-
-
-def _xyzw(quat_wxyz) -> tuple[float, float, float, float]:
-    w, x, y, z = quat_wxyz
-    return (float(x), float(y), float(z), float(w))
-
-
-def _as_list(v) -> list[float]:
-    """A 3-vector as the list pybullet parses fastest (an ndarray costs it ~2 µs more)."""
-    return v.tolist() if isinstance(v, np.ndarray) else [float(x) for x in v]
-
-
-def _rotations_xyzw(quats) -> np.ndarray:
-    """Rotation matrices (N, 3, 3) of quaternions in Bullet's (x, y, z, w) order.
-
-    Bullet's own double-precision conversion: one call per quaternion costs less than the
-    dozen small numpy operations of the formula.
-    """
-    m = pybullet.getMatrixFromQuaternion
-    return np.array([m(q) for q in quats]).reshape(-1, 3, 3)
 
 
 class PybulletAdapter(AdapterBase):
@@ -207,7 +168,7 @@ class PybulletAdapter(AdapterBase):
         self._uid_name: dict[int, str] = {}
         weights = []
         for body in scene.bodies:
-            uid = self._create_body(body)
+            uid = create_body(self._cid, body)
             self._body_uid[body.name] = uid
             self._uid_name[uid] = body.name
             if not body.fixed and not body.neutrally_buoyant:
@@ -283,98 +244,16 @@ class PybulletAdapter(AdapterBase):
         self._inertial = {}
         for link in [-1, *range(pb.getNumJoints(h, physicsClientId=cid))]:
             info = pb.getDynamicsInfo(h, link, physicsClientId=cid)
-            self._inertial[link] = (np.array(info[3]), _rotations_xyzw([info[4]])[0])
+            self._inertial[link] = (np.array(info[3]), rotations_xyzw([info[4]])[0])
         com_pos, com_orn = pb.getBasePositionAndOrientation(h, physicsClientId=cid)
-        pos, rot = self._com_to_frame(np.array([com_pos]), _rotations_xyzw([com_orn]), [-1])
+        pos, rot = self._com_to_frame(np.array([com_pos]), rotations_xyzw([com_orn]), [-1])
         self._base_pose = (pos[0], rot[0])
-        self._frame_offsets = self._offsets(self._frame_index)
-
-    def _offsets(self, links: list[int]):
-        """Inertial offsets of links, or None where all are zero (frame = COM frame)."""
-        p_loc = np.array([self._inertial[i][0] for i in links]).reshape(-1, 3)
-        r_loc = np.array([self._inertial[i][1] for i in links]).reshape(-1, 3, 3)
-        if not p_loc.any() and np.array_equal(r_loc, np.broadcast_to(np.eye(3), r_loc.shape)):
-            return None
-        return p_loc, r_loc
+        self._frame_offsets = inertial_offsets(self._inertial, self._frame_index)
 
     def _com_to_frame(self, com_pos, com_rot, links, offsets=False):
-        """Link frames from COM poses: R = R_com R_locᵀ, p = p_com − R p_loc (float64)."""
-        off = self._offsets(links) if offsets is False else offsets
-        if off is None:
-            return com_pos, com_rot
-        p_loc, r_loc = off
-        rot = np.matmul(com_rot, np.transpose(r_loc, (0, 2, 1)))
-        pos = com_pos - np.einsum("nij,nj->ni", rot, p_loc)
-        return pos, rot
-
-    def _collision_shape(self, primitives: tuple[Primitive, ...]) -> int:
-        pb, cid = pybullet, self._cid
-        kinds = {"box": pb.GEOM_BOX, "cylinder": pb.GEOM_CYLINDER, "sphere": pb.GEOM_SPHERE}
-        args = []
-        for p in primitives:
-            if p.kind not in kinds:
-                raise ValueError(f"unknown primitive {p.kind!r}; valid: {', '.join(kinds)}")
-            args.append(
-                dict(
-                    shapeType=kinds[p.kind],
-                    halfExtents=list(p.half_extents_m),
-                    radius=float(p.radius_m),
-                    length=float(p.length_m),
-                    frame_pos=list(p.position_m),
-                    frame_orn=list(_xyzw(p.quat_wxyz)),
-                )
-            )
-        if len(args) == 1:
-            a = args[0]
-            kw = {"height": a["length"]} if a["shapeType"] == pb.GEOM_CYLINDER else {}
-            return pb.createCollisionShape(
-                a["shapeType"],
-                radius=a["radius"],
-                halfExtents=a["halfExtents"],
-                collisionFramePosition=a["frame_pos"],
-                collisionFrameOrientation=a["frame_orn"],
-                physicsClientId=cid,
-                **kw,
-            )
-        return pb.createCollisionShapeArray(
-            shapeTypes=[a["shapeType"] for a in args],
-            radii=[a["radius"] for a in args],
-            halfExtents=[a["halfExtents"] for a in args],
-            lengths=[a["length"] for a in args],
-            collisionFramePositions=[a["frame_pos"] for a in args],
-            collisionFrameOrientations=[a["frame_orn"] for a in args],
-            physicsClientId=cid,
-        )
-
-    def _create_body(self, body: BodySpec) -> int:
-        pb, cid = pybullet, self._cid
-        shape = self._collision_shape(body.primitives)
-        # Mass 0 makes a static body in Bullet: a welded plate.
-        uid = pb.createMultiBody(
-            baseMass=0.0 if body.fixed else float(body.mass_kg),
-            baseCollisionShapeIndex=shape,
-            basePosition=list(body.position_m),
-            baseOrientation=list(_xyzw(body.quat_wxyz)),
-            baseInertialFramePosition=[0.0, 0.0, 0.0],
-            baseInertialFrameOrientation=[0.0, 0.0, 0.0, 1.0],
-            physicsClientId=cid,
-        )
-        extra = {}
-        if not body.fixed:
-            extra["localInertiaDiagonal"] = list(body.inertia_diag_kgm2)
-        pb.changeDynamics(
-            uid,
-            -1,
-            linearDamping=0.0,
-            angularDamping=0.0,
-            restitution=0.0,
-            rollingFriction=0.0,
-            spinningFriction=0.0,
-            activationState=pb.ACTIVATION_STATE_DISABLE_SLEEPING,
-            physicsClientId=cid,
-            **extra,
-        )
-        return uid
+        """Link frames (float64) from COM poses, with the offsets of `links` unless given."""
+        off = inertial_offsets(self._inertial, links) if offsets is False else offsets
+        return frames_from_com(com_pos, com_rot, off)
 
     def _bind_calls(self) -> None:
         """Pre-bind the per-step engine calls to this client (no keyword building per call)."""
@@ -405,62 +284,16 @@ class PybulletAdapter(AdapterBase):
     def _entities(self) -> list[str]:
         return ([_HAND] if self._hand >= 0 else []) + [b.name for b in self._scene.bodies]
 
-    def _mu(self, a: str, b: str) -> float:
-        return self._pair_mu.get(frozenset((a, b)), 1.0)
-
     def _solve_friction(self) -> dict[str, float]:
-        """Per-body lateral μ whose products are the pair μ (Bullet multiplies the two values).
-
-        The anchor (the hand, else the first fixed body, else the first body) gets μ 1.0 and
-        each other body the μ of its pair with the anchor ("partner 1.0"). When the remaining
-        body-body pairs disagree, the values are solved for in log space (three entities always
-        have a solution). A table no per-body values can reproduce is a `ValueError`.
-        """
-        ents = self._entities()
-        fixed = {n: self._body_fixed.get(n, False) for n in ents}
-        pairs = [
-            (a, b)
-            for i, a in enumerate(ents)
-            for b in ents[i + 1 :]
-            if not (fixed[a] and fixed[b])  # two static bodies never collide in Bullet
-        ]
-        for a, b in pairs:
-            mu = self._mu(a, b)
-            if not 0.0 <= mu <= _BULLET_MAX_FRICTION:
-                raise ValueError(
-                    f"pair ({a}, {b}) μ={mu}: PyBullet clamps friction to [0, "
-                    f"{_BULLET_MAX_FRICTION}]"
-                )
-        if len(ents) == 1:
-            return {ents[0]: 1.0}
-        fixed_bodies = [n for n in ents if fixed[n]]
-        anchor = _HAND if _HAND in ents else (fixed_bodies[0] if fixed_bodies else ents[0])
-        values = {n: (1.0 if n == anchor else self._mu(anchor, n)) for n in ents}
-
-        def consistent(v: dict[str, float]) -> bool:
-            return all(
-                math.isclose(v[a] * v[b], self._mu(a, b), rel_tol=1e-12, abs_tol=1e-15)
-                for a, b in pairs
-            )
-
-        if consistent(values):
-            return values
-        targets = np.array([self._mu(a, b) for a, b in pairs])
-        if np.all(targets > 0.0):
-            col = {n: i for i, n in enumerate(ents)}
-            a_mat = np.zeros((len(pairs), len(ents)))
-            for k, (a, b) in enumerate(pairs):
-                a_mat[k, col[a]] = a_mat[k, col[b]] = 1.0
-            x = np.linalg.lstsq(a_mat, np.log(targets), rcond=None)[0]
-            values = {n: float(np.exp(x[col[n]])) for n in ents}
-            if all(
-                math.isclose(values[a] * values[b], self._mu(a, b), rel_tol=1e-9) for a, b in pairs
-            ):
-                return values
-        table = {f"{a}-{b}": self._mu(a, b) for a, b in pairs}
-        raise ValueError(
-            "PyBullet multiplies per-body friction: no per-body μ reproduces the pair table "
-            f"{table}"
+        """Per-body lateral μ whose products are the pair μ (Bullet multiplies the two values):
+        `adapters.friction_rules.per_body_mu_for_product_rule`, anchored at the hand if any."""
+        return per_body_mu_for_product_rule(
+            self._entities(),
+            self._pair_mu,
+            self._body_fixed,
+            _HAND if self._hand >= 0 else None,
+            _BULLET_MAX_FRICTION,
+            engine="PyBullet",
         )
 
     def _apply_friction(self) -> None:
@@ -569,7 +402,7 @@ class PybulletAdapter(AdapterBase):
     def set_joint_torques(self, tau: np.ndarray) -> None:
         """Joint torques (N m) for the next step (Bullet clears them after each step)."""
         if self._hand >= 0:
-            self._torque_ctrl_call(forces=_as_list(tau))
+            self._torque_ctrl_call(forces=as_list(tau))
 
     def frame_poses(self) -> tuple[np.ndarray, np.ndarray]:
         """World positions (F, 3) and rotations (F, 3, 3) of `scene.hand.frame_names`."""
@@ -577,7 +410,7 @@ class PybulletAdapter(AdapterBase):
             return np.zeros((0, 3)), np.zeros((0, 3, 3))
         states = self._frames_call()
         pos = np.array([s[0] for s in states])
-        rot = _rotations_xyzw([s[1] for s in states])
+        rot = rotations_xyzw([s[1] for s in states])
         return self._com_to_frame(pos, rot, self._frame_index, self._frame_offsets)
 
     def link_poses(self, names: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray]:
@@ -596,7 +429,7 @@ class PybulletAdapter(AdapterBase):
             )
             pos[moving], rot[moving] = self._com_to_frame(
                 np.array([s[0] for s in states]),
-                _rotations_xyzw([s[1] for s in states]),
+                rotations_xyzw([s[1] for s in states]),
                 links,
             )
         for k, i in enumerate(idx):
@@ -625,7 +458,7 @@ class PybulletAdapter(AdapterBase):
         pybullet.resetBasePositionAndOrientation(
             uid,
             np.asarray(state.position_m, dtype=float).tolist(),
-            _xyzw(state.quat_wxyz),
+            xyzw(state.quat_wxyz),
             physicsClientId=cid,
         )
         if not self._body_fixed[name]:
@@ -658,9 +491,9 @@ class PybulletAdapter(AdapterBase):
                 raise unknown_name("body or hand link", target, known)
             uid = self._hand
         frame = pybullet.WORLD_FRAME
-        self._force_call(uid, link, _as_list(force_n), _as_list(point_m), frame)
+        self._force_call(uid, link, as_list(force_n), as_list(point_m), frame)
         if torque_nm is not None:
-            self._torque_call(uid, link, _as_list(torque_nm), frame)
+            self._torque_call(uid, link, as_list(torque_nm), frame)
 
     def contacts(self) -> list[Contact]:
         """Hand-body and body-body contacts of the last step with a positive normal force."""
