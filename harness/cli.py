@@ -15,6 +15,8 @@ from pathlib import Path
 from suctionbench.adapters import ENGINES
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_ENGINE = 0, 1, 2, 3
+MAX_SHOWN_PROBLEMS = 8
+"""`validate` prints at most this many problems, then one line counting the rest."""
 
 
 class BadInput(Exception):
@@ -123,8 +125,11 @@ def _cmd_validate(args) -> int:
     from suctionbench.harness.runs.schema import validate_file
 
     problems = validate_file(args.file)
-    for line in problems:
+    for line in problems[:MAX_SHOWN_PROBLEMS]:
         print(line, file=sys.stderr)
+    if len(problems) > MAX_SHOWN_PROBLEMS:
+        rest = len(problems) - MAX_SHOWN_PROBLEMS
+        print(f"{args.file}:1: <file>: and {rest} more problems", file=sys.stderr)
     if problems:
         return EXIT_BAD_INPUT
     print(f"{args.file}: ok")

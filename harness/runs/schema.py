@@ -1,7 +1,8 @@
 """The experiment schema: one typed, strict model of an experiment YAML (pydantic v2).
 
 Units are in key names (`mass_kg`, `diameter_m`, `timestep_s`); unknown keys are errors.
-`load_experiment(path, profile)` reads YAML safely (no tags that run code), applies the named
+`load_experiment(path, profile)` reads YAML safely and within bounds (no tags that run code, no
+anchors or aliases, a bounded size and depth: `harness.runs.yaml_input`), applies the named
 profile (a partial experiment deep-merged over the base) and validates; every problem is an
 `ExperimentError` carrying `file:line: field: what is wrong`.
 """
@@ -14,11 +15,11 @@ import math
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
-import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from suctionbench.adapters import ENGINES
 from suctionbench.harness.runs.catalogue import published_claim_ids
+from suctionbench.harness.runs.yaml_input import ExperimentError, format_problem, read_document
 
 SCHEMA_VERSION = 1
 PROFILES = ("quick", "paper", "ci")
@@ -26,22 +27,16 @@ TRIAL_KINDS = ("acquisition", "friction", "pinch", "suction_curve", "pinch_map")
 ACQUISITION_CONDITIONS = ("no_hydro", "drag", "drag_suction")
 PINCH_CONDITIONS = ("no_suction", "suction")
 PUBLISHED_NAME = "results/published/stuart2019.yaml"
+MAX_RANGE_POINTS = 10_000
+"""The most points of one `Range` (the paper's 5 mm grid has 29 x 25)."""
+MAX_TRIALS = 100_000
+"""The most trials one experiment may expand to, at any profile (the paper profile's largest,
+`pvc_tube_grid`, has 6525): a bound checked before anything is expanded."""
+ACQUISITION_SHAPES = ("cylinder", "sphere", "box")
 
 PositiveFloat = Annotated[float, Field(gt=0.0, allow_inf_nan=False)]
 NonNegativeFloat = Annotated[float, Field(ge=0.0, allow_inf_nan=False)]
 FiniteFloat = Annotated[float, Field(allow_inf_nan=False)]
-
-
-class ExperimentError(Exception):
-    """Bad experiment input; `str()` is `file:line: field: what is wrong`, one per line."""
-
-    def __init__(self, problems: list[tuple[str, int | None, str, str]]):
-        self.problems = problems
-        super().__init__("\n".join(_format(*p) for p in problems))
-
-
-def _format(file: str, line: int | None, field: str, message: str) -> str:
-    return f"{file}:{line if line is not None else 1}: {field}: {message}"
 
 
 class _Strict(BaseModel):
@@ -59,7 +54,13 @@ class Range(_Strict):
     def _ordered(self):
         if self.stop < self.start:
             raise ValueError("stop must be >= start")
+        if (self.stop - self.start) / self.step >= MAX_RANGE_POINTS:  # inf when it overflows
+            raise ValueError(f"more than {MAX_RANGE_POINTS} points from start to stop by step")
         return self
+
+    def count(self) -> int:
+        """The number of points, `len(self.values())`."""
+        return int(math.floor((self.stop - self.start) / self.step + 1e-9)) + 1
 
     def values(self) -> list[float]:
         """The points, rounded to 1e-9 so that grids are exact and hashable."""
@@ -143,6 +144,16 @@ class OrificeSpec(_Strict):
 
     area_mm2: PositiveFloat = 21.0
     pad_width_m: PositiveFloat = 0.016
+
+    @model_validator(mode="after")
+    def _narrower_than_the_pad(self):
+        diameter_m = math.sqrt(4.0 * self.area_mm2 * 1e-6 / math.pi)  # d1 of eq. (3)
+        if not 0.0 < diameter_m < self.pad_width_m:
+            raise ValueError(
+                f"the orifice of area_mm2 {self.area_mm2:g} (diameter {diameter_m * 1e3:.3g} mm) "
+                f"must be narrower than pad_width_m {self.pad_width_m:g} m (eq. 5 needs d1 < d2)"
+            )
+        return self
 
 
 class HandSpecIn(_Strict):
@@ -228,7 +239,38 @@ class Experiment(_Strict):
                 raise ValueError(f"solver settings for unknown engine {engine!r}")
         if self.kind in ("acquisition", "pinch") and not self.conditions:
             raise ValueError(f"a {self.kind} experiment needs at least one condition")
+        self._expandable()
         return self
+
+    def _expandable(self) -> None:
+        """What `harness.runs.experiments.expand` needs of each kind, and the trial bound."""
+        sweep = self.sweep
+        if self.kind == "acquisition" and self.object.shape not in ACQUISITION_SHAPES:
+            raise ValueError(
+                f"an acquisition object must be one of {', '.join(ACQUISITION_SHAPES)}, "
+                f"not a {self.object.shape}"
+            )
+        if self.kind == "pinch" and (
+            self.object is None or self.object.shape != "prism" or sweep.vertex_angle_deg is None
+        ):
+            raise ValueError("a pinch experiment needs a prism object and sweep.vertex_angle_deg")
+        if self.kind == "suction_curve" and sweep.gap_m is None:
+            raise ValueError("a suction_curve experiment needs sweep.gap_m")
+        if self.kind == "pinch_map" and (sweep.vertex_angle_deg is None or sweep.mu is None):
+            raise ValueError("a pinch_map experiment needs sweep.vertex_angle_deg and sweep.mu")
+        trials = len(self.engines) * max(1, len(self.conditions)) * len(sweep.seeds)
+        if sweep.grid is not None:
+            trials *= sweep.grid.x_m.count() * sweep.grid.y_m.count()
+        if sweep.gap_m is not None:
+            trials *= sweep.gap_m.count()
+        for axis in ("mass_kg", "pump_scale", "tilt_deg", "vertex_angle_deg", "materials",
+                     "media", "friction_states", "mu"):  # fmt: skip
+            trials *= max(1, len(getattr(sweep, axis) or ()))
+        if trials > MAX_TRIALS:
+            raise ValueError(
+                f"the sweep gives up to {trials} trials, more than the {MAX_TRIALS} one "
+                "experiment may have; split it into several experiments"
+            )
 
     @field_validator("claims")
     @classmethod
@@ -250,27 +292,6 @@ def json_schema() -> dict[str, Any]:
     return Experiment.model_json_schema()
 
 
-def _line_map(text: str) -> dict[tuple, int]:
-    """(key path) -> 1-based line, from the YAML node tree."""
-    lines: dict[tuple, int] = {}
-
-    def walk(node, path):
-        lines[path] = node.start_mark.line + 1
-        if isinstance(node, yaml.MappingNode):
-            for key, value in node.value:
-                lines[path + (key.value,)] = key.start_mark.line + 1
-                walk(value, path + (key.value,))
-                lines[path + (key.value,)] = key.start_mark.line + 1
-        elif isinstance(node, yaml.SequenceNode):
-            for i, item in enumerate(node.value):
-                walk(item, path + (i,))
-
-    root = yaml.compose(text, Loader=yaml.SafeLoader)
-    if root is not None:
-        walk(root, ())
-    return lines
-
-
 def _deep_merge(base: dict, override: dict) -> dict:
     merged = dict(base)
     for key, value in override.items():
@@ -282,31 +303,11 @@ def _deep_merge(base: dict, override: dict) -> dict:
 
 
 def read_yaml(path: Path) -> tuple[dict, dict[tuple, int]]:
-    """Safely parse an experiment file; `ExperimentError` for anything that is not a mapping."""
-    name = str(path)
-    if not path.exists():
-        raise ExperimentError([(name, None, "<file>", "no such file")])
-    if path.is_dir():
-        raise ExperimentError([(name, None, "<file>", "is a directory, not a YAML file")])
-    text = path.read_text(encoding="utf-8", errors="replace")
-    if not text.strip():
-        raise ExperimentError([(name, None, "<file>", "empty file, expected an experiment")])
-    try:
-        data = yaml.safe_load(text)
-        lines = _line_map(text)
-    except yaml.constructor.ConstructorError as exc:
-        line = exc.problem_mark.line + 1 if exc.problem_mark else None
-        raise ExperimentError(
-            [(name, line, "<yaml>", f"tag not allowed (YAML is loaded safely): {exc.problem}")]
-        ) from None
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        line = mark.line + 1 if mark else None
-        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
-        raise ExperimentError([(name, line, "<yaml>", f"not valid YAML: {problem}")]) from None
+    """Safely parse an experiment file (`harness.runs.yaml_input`); it must be a mapping."""
+    data, lines = read_document(path)
     if not isinstance(data, dict):
         kind = type(data).__name__
-        raise ExperimentError([(name, 1, "<file>", f"expected a mapping of keys, got {kind}")])
+        raise ExperimentError([(str(path), 1, "<file>", f"expected a mapping of keys, got {kind}")])
     return data, lines
 
 
@@ -344,13 +345,13 @@ def validate_file(path: str | Path) -> list[str]:
     try:
         data, lines = read_yaml(path)
     except ExperimentError as exc:
-        return [_format(*p) for p in exc.problems]
+        return [format_problem(*p) for p in exc.problems]
     problems = _validate(path, data, lines, None)
     if not problems:
         for profile, override in (data.get("profiles") or {}).items():
             if isinstance(override, dict):
                 problems += _validate(path, _deep_merge(data, override), lines, profile)
-    return [_format(*p) for p in problems]
+    return [format_problem(*p) for p in problems]
 
 
 def _validate(path: Path, data: dict, lines: dict[tuple, int], profile: str | None):
