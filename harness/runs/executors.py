@@ -10,6 +10,10 @@ which trials finish (`on_result` sees them in completion order, in the main proc
 * `dask`: `distributed.Client(scheduler)`, or a `LocalCluster` of `workers` single-threaded
   worker processes when no scheduler address is given.
 
+Workers die with their run: each local-pool worker runs `harness.runs.lifeline.watch_parent`
+first, so a run killed with `kill -9` leaves no process behind (Dask's own workers exit when
+their parent's pipe closes).
+
 A trial whose `run_fn` raises does not stop the run: its row is `error_row(exc)`. A worker
 process that dies (a segfault in an engine, the OOM killer) breaks a local pool; the unfinished
 trials are then retried in a fresh pool, and after a second break each remaining trial runs in
@@ -25,6 +29,8 @@ import os
 from collections.abc import Callable, Iterable, Sequence
 from concurrent.futures.process import BrokenProcessPool
 from typing import Any
+
+from suctionbench.harness.runs.lifeline import watch_parent
 
 EXECUTORS = ("local", "dask")
 
@@ -102,7 +108,10 @@ def _run_inline(records: Sequence[Any], run_fn, deliver) -> None:
 
 def _spawn_pool(workers: int) -> cf.ProcessPoolExecutor:
     return cf.ProcessPoolExecutor(
-        max_workers=workers, mp_context=multiprocessing.get_context("spawn")
+        max_workers=workers,
+        mp_context=multiprocessing.get_context("spawn"),
+        initializer=watch_parent,
+        initargs=(os.getpid(),),
     )
 
 
