@@ -30,6 +30,7 @@ from pathlib import Path
 from typing import Any
 
 from suctionbench.harness.logs.mcap import McapLog, select_recorded
+from suctionbench.harness.runs.crashpoints import crash_point
 from suctionbench.harness.runs.executors import error_row, run_records
 from suctionbench.harness.runs.store import RunStore
 from suctionbench.harness.trials.records import record_columns, record_key
@@ -215,6 +216,7 @@ def run_records_to_store(
         else:  # the executor's own error row (a worker died, a result did not unpickle)
             row, payload = dict(result), None
         store.write(rec, row, position)
+        crash_point("part")
         if log is not None and item[2] is not None:
             if payload is not None or row.get("outcome") == "error":
                 scene = payload.get("scene") if payload else None
@@ -233,6 +235,7 @@ def run_records_to_store(
     finally:
         bar.stop()
         if log is not None:
+            crash_point("mcap_close")
             log.close()
     table = store.finalize(order=order)
     bar.summary(table, len(todo), len(unique) - len(todo), time.perf_counter() - start)

@@ -40,6 +40,7 @@ import pyarrow as pa
 import pyarrow.parquet as pq
 
 from suctionbench.harness.paths import REPO_DIR
+from suctionbench.harness.runs.crashpoints import crash_point
 from suctionbench.harness.trials.records import (
     record_columns,
     record_key,
@@ -92,6 +93,7 @@ def atomic_write(path: Path, write, suffix: str = ".tmp") -> None:
         write(Path(tmp))
         with open(tmp, "rb+") as f:
             os.fsync(f.fileno())
+        crash_point("replace")
         os.replace(tmp, path)
     except BaseException:
         with contextlib.suppress(OSError):
@@ -230,6 +232,7 @@ class RunStore:
         tables = []
         for key in keys:
             table = pq.read_table(self.part_path(key, error=key not in done))
+            crash_point("consolidate")
             if order is not None:
                 index = table.schema.get_field_index("trial_order")
                 table = table.set_column(
@@ -268,6 +271,7 @@ class RunStore:
             suffix=".parquet.tmp",
         )
         frame = table.to_pandas().reset_index(drop=True)
+        crash_point("run_json")
         _write_json(self.out_dir / RUN_FILE, self._run_info(frame))
         self._remove_stale_temporaries()
         return frame
