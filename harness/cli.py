@@ -2,14 +2,23 @@
 
 Exit codes (DESIGN.md): 0 ok, 1 a failed grasp or failed claims, 2 bad input (one clear line,
 no traceback, nothing written), 3 engine or run failure.
+
+Output directories: `run` and `reproduce` refuse an `--out` that cannot be a directory (a path
+through a file) with exit 2 before anything runs, and one that cannot be written (read-only,
+no permission) with exit 3. A write that fails during the run (the disk fills) stops it with
+one line and exit 3; every file is written atomically, so the results written before stay
+readable and the same command resumes once there is room.
 """
 
 from __future__ import annotations
 
 import argparse
+import errno
 import json
 import math
+import os
 import sys
+import tempfile
 from pathlib import Path
 
 from suctionbench.adapters import ENGINES
@@ -21,6 +30,45 @@ MAX_SHOWN_PROBLEMS = 8
 
 class BadInput(Exception):
     """A user error: reported as one line, exit code 2."""
+
+
+class CannotWrite(Exception):
+    """A run that cannot write its results: reported as one line, exit code 3."""
+
+
+_BAD_PATH_ERRNOS = (errno.ENOTDIR, errno.EISDIR, errno.EEXIST, errno.ENAMETOOLONG, errno.ELOOP)
+
+
+def _usable_out_dir(out: Path) -> None:
+    """Make `out` and check it can be written, before anything runs.
+
+    Raises:
+        BadInput: `out` cannot be a directory (it, or a parent, is a file).
+        CannotWrite: the directory cannot be made or written (read-only, no permission, full).
+    """
+    if out.exists() and not out.is_dir():
+        raise BadInput(f"--out {out}: exists and is not a directory")
+    parent = out.absolute()
+    while not parent.exists() and parent != parent.parent:
+        parent = parent.parent
+    if not parent.is_dir():
+        raise BadInput(f"--out {out}: {parent} is not a directory")
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+        fd, probe = tempfile.mkstemp(dir=out, prefix=".write-probe.", suffix=".tmp")
+        os.close(fd)
+        os.unlink(probe)
+    except OSError as exc:
+        if exc.errno in _BAD_PATH_ERRNOS:
+            raise BadInput(f"--out {out}: {exc.strerror or exc}") from None
+        raise CannotWrite(f"cannot write in {out}: {exc}") from None
+
+
+def _stopped_writing(out: Path, exc: OSError) -> CannotWrite:
+    return CannotWrite(
+        f"run stopped, a write failed: {exc} (the results written before are kept in {out}; "
+        "run the same command again to resume)"
+    )
 
 
 class _Parser(argparse.ArgumentParser):
@@ -169,16 +217,20 @@ def _cmd_run(args) -> int:
     except ExperimentError as exc:
         raise BadInput(str(exc).splitlines()[0]) from None
     out = Path(args.out) if args.out else Path("results/runs") / experiment.name
-    table = run_experiment(
-        experiment,
-        out,
-        engines=args.engines,
-        workers=args.workers,
-        executor=args.executor,
-        scheduler=args.scheduler,
-        record=args.record,
-        profile=args.profile,
-    )
+    _usable_out_dir(out)
+    try:
+        table = run_experiment(
+            experiment,
+            out,
+            engines=args.engines,
+            workers=args.workers,
+            executor=args.executor,
+            scheduler=args.scheduler,
+            record=args.record,
+            profile=args.profile,
+        )
+    except OSError as exc:
+        raise _stopped_writing(out, exc) from None
     if table is None:
         return EXIT_ENGINE
     print(f"results in {out}/trials.parquet ({len(table)} trials), run.json, log.mcap")
@@ -194,14 +246,19 @@ def _cmd_check(args) -> int:
 def _cmd_reproduce(args) -> int:
     from suctionbench.harness.reproduce import reproduce
 
-    return reproduce(
-        profile=args.profile,
-        engines=args.engines,
-        out=args.out,
-        workers=args.workers,
-        executor=args.executor,
-        scheduler=args.scheduler,
-    )
+    out = Path(args.out) if args.out else Path("results/runs") / f"reproduce-{args.profile}"
+    _usable_out_dir(out)
+    try:
+        return reproduce(
+            profile=args.profile,
+            engines=args.engines,
+            out=out,
+            workers=args.workers,
+            executor=args.executor,
+            scheduler=args.scheduler,
+        )
+    except OSError as exc:
+        raise _stopped_writing(out, exc) from None
 
 
 def _add_execution_args(parser) -> None:
@@ -293,6 +350,9 @@ def main(argv: list[str] | None = None) -> int:
     except BadInput as exc:
         print(f"suctionbench: error: {exc}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    except CannotWrite as exc:
+        print(f"suctionbench: error: {exc}", file=sys.stderr)
+        return EXIT_ENGINE
     except KeyboardInterrupt:
         print("suctionbench: interrupted", file=sys.stderr)
         return 130
