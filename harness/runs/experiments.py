@@ -92,10 +92,17 @@ def _acquisition(exp: Experiment, engines: list[str]) -> list:
     hand_args = dict(exp.hand.args)
     hand_args.setdefault("pad_width_m", exp.orifice.pad_width_m)
     hand_args.setdefault("orifice_diameter_m", round(orifice.diameter_m, 9))
+    hand_args_items = tuple(sorted((k, str(v)) for k, v in hand_args.items()))
+    mechanics = tuple(
+        sorted((k, tuple(v) if isinstance(v, list) else v) for k, v in exp.hand.mechanics.items())
+    )
+    # Loop invariants built once (the paper grids expand to ~20k records).
+    objects = {mass: replace(obj, mass_kg=mass) for mass in masses}
     records = []
     for engine, condition in itertools.product(engines, exp.conditions):
         # Without suction the pump is irrelevant: one pump scale only (the baseline of all).
         cond_scales = scales if condition == "drag_suction" else [1.0]
+        solver = _solver(exp, engine)
         for mass, scale, tilt, x, y, seed in itertools.product(
             masses, cond_scales, tilts, xs, ys, exp.sweep.seeds
         ):
@@ -103,7 +110,7 @@ def _acquisition(exp: Experiment, engines: list[str]) -> list:
                 AcquisitionTrial(
                     engine=engine,
                     condition=condition,
-                    object=replace(obj, mass_kg=mass),
+                    object=objects[mass],
                     x_m=x,
                     y_m=y,
                     tilt_deg=tilt,
@@ -118,14 +125,9 @@ def _acquisition(exp: Experiment, engines: list[str]) -> list:
                     timestep_s=exp.timing.timestep_s,
                     close_time_s=exp.timing.close_time_s,
                     hold_time_s=exp.timing.hold_time_s,
-                    hand_args=tuple(sorted((k, str(v)) for k, v in hand_args.items())),
-                    mechanics=tuple(
-                        sorted(
-                            (k, tuple(v) if isinstance(v, list) else v)
-                            for k, v in exp.hand.mechanics.items()
-                        )
-                    ),
-                    solver=_solver(exp, engine),
+                    hand_args=hand_args_items,
+                    mechanics=mechanics,
+                    solver=solver,
                     seed=seed,
                 )
             )

@@ -29,9 +29,10 @@ PINCH_CONDITIONS = ("no_suction", "suction")
 PUBLISHED_NAME = "results/published/stuart2019.yaml"
 MAX_RANGE_POINTS = 10_000
 """The most points of one `Range` (the paper's 5 mm grid has 29 x 25)."""
-MAX_TRIALS = 100_000
-"""The most trials one experiment may expand to, at any profile (the paper profile's largest,
-`pvc_tube_grid`, has 6525): a bound checked before anything is expanded."""
+MAX_TRIALS = 50_000
+"""The most trials one experiment may expand to, at any profile (the largest paper profile,
+`pump_sweep`, has 17550), checked before anything is expanded: 50k records expand in well under a
+second, so `run` reaches its first trial promptly for any file it accepts."""
 ACQUISITION_SHAPES = ("cylinder", "sphere", "box")
 
 PositiveFloat = Annotated[float, Field(gt=0.0, allow_inf_nan=False)]

@@ -90,9 +90,9 @@ def reference(n: int, tmp_path: Path) -> pd.DataFrame:
     return _REFERENCE[n]
 
 
-def crash_and_resume(spec: str, tmp_path: Path) -> dict:
-    """Kill a run at `spec`, check what it left, resume it; a summary of what happened."""
-    out = tmp_path / spec.replace(":", "_").replace("+", "_")
+def crash_and_resume(spec: str, tmp_path: Path, case: int = 0) -> dict:
+    """Kill a fresh run at `spec`, check what it left, resume it; a summary of what happened."""
+    out = tmp_path / f"{case:02d}_{spec.replace(':', '_').replace('+', '_')}"
     merge = spec.startswith("mcap_close")
     n = N_EARLIER + 4 if merge else N_TRIALS
     earlier_log = None
@@ -145,7 +145,8 @@ def test_killed_run_resumes_to_the_identical_table_with_no_orphan(spec, tmp_path
 
 @pytest.mark.paper
 def test_20_seeded_kill_points(tmp_path):
-    summaries = [crash_and_resume(spec, tmp_path) for spec in kill_points(2019, 20)]
+    specs = kill_points(2019, 20)
+    summaries = [crash_and_resume(spec, tmp_path, i) for i, spec in enumerate(specs)]
     for s in summaries:
         print(s)
     print(f"\n20 kill points: {len(summaries)} identical tables, "

@@ -109,17 +109,18 @@ def check_mutant(path: Path, out_dir: Path) -> tuple[list[str], float]:
         problems.append(f"run accepted a file that validate refuses: {lines}")
     if code == 0 and not accepted and not run_problems:
         problems.append("run refused a file that validates")
-    if out_dir.exists():
-        problems.append("run wrote output")
+    if out_dir.exists() and (not accepted or list(out_dir.iterdir())):
+        problems.append("run wrote output")  # (an accepted run makes its empty --out)
     if slowest > SLOW_S:
         problems.append(f"answered in {slowest:.2f} s")
     return problems, slowest
 
 
-def fuzz(n: int, tmp_path: Path, seed: int = 0) -> tuple[dict[int, list[str]], float]:
-    """`n` mutants, round-robin over the shipped files: (problems by seed, slowest answer)."""
+def fuzz(n: int, tmp_path: Path, seed: int = 0) -> tuple[dict[int, list[str]], float, int]:
+    """`n` mutants, round-robin over the shipped files: (problems by seed, slowest answer in
+    seconds, the seed of the slowest)."""
     failures: dict[int, list[str]] = {}
-    slowest = 0.0
+    slowest, slowest_seed = 0.0, seed
     texts = [p.read_text() for p in SHIPPED]
     for i in range(n):
         mutant_seed = seed + i
@@ -127,11 +128,20 @@ def fuzz(n: int, tmp_path: Path, seed: int = 0) -> tuple[dict[int, list[str]], f
         path = tmp_path / f"m{mutant_seed}_{SHIPPED[i % len(SHIPPED)].name}"
         path.write_bytes(mutate(texts[i % len(SHIPPED)], rng))
         problems, seconds = check_mutant(path, tmp_path / f"out{mutant_seed}")
-        slowest = max(slowest, seconds)
+        if seconds > slowest:
+            slowest, slowest_seed = seconds, mutant_seed
         if problems:
             failures[mutant_seed] = problems
         path.unlink()
-    return failures, slowest
+    return failures, slowest, slowest_seed
+
+
+def mutant_file(seed: int, directory: Path) -> Path:
+    """Write the mutant of `seed` (as `fuzz` makes it) to `directory`; its path."""
+    i = seed % len(SHIPPED) if seed < 10_000 else (seed - 10_000) % len(SHIPPED)
+    path = directory / f"m{seed}_{SHIPPED[i].name}"
+    path.write_bytes(mutate(SHIPPED[i].read_text(), random.Random(seed)))
+    return path
 
 
 @pytest.fixture(autouse=True)
@@ -140,7 +150,7 @@ def _in_tmp(tmp_path, monkeypatch):
 
 
 def test_mutants_of_every_shipped_file_exit_0_or_2_without_traceback(tmp_path):
-    failures, slowest = fuzz(8 * len(SHIPPED), tmp_path)
+    failures, slowest, _ = fuzz(8 * len(SHIPPED), tmp_path)
     assert not failures, "\n".join(f"seed {s}: {p}" for s, ps in failures.items() for p in ps)
     assert slowest < SLOW_S
 
@@ -180,6 +190,59 @@ def test_hostile_files_are_refused_with_one_line_before_building_objects(case, t
     assert err.splitlines() == [err.strip()] and err.startswith(f"{path}{EXPECTED[case]}"), err
 
 
+def _shipped(name: str) -> str:
+    return (EXPERIMENTS_DIR / f"{name}.yaml").read_text()
+
+
+UNRUNNABLE = {
+    "prism_grasp": (
+        _shipped("pvc_tube_grid").replace("shape: cylinder", "shape: prism, side_length_m: 0.05"),
+        "<experiment>: an acquisition object must be one of cylinder, sphere, box, not a prism",
+    ),
+    "pinch_without_angles": (
+        re.sub(r"\n  vertex_angle_deg: \[4.*", "", _shipped("triangle_pinch")),
+        "<experiment>: a pinch experiment needs a prism object and sweep.vertex_angle_deg",
+    ),
+    "curve_without_gaps": (
+        re.sub(r"\n  gap_m: .*", "\n  seeds: [0]", _shipped("suction_force_curve")),
+        "<experiment>: a suction_curve experiment needs sweep.gap_m",
+    ),
+    "map_without_mu": (
+        re.sub(r"\n  mu: .*", "", _shipped("pinch_map")),
+        "<experiment>: a pinch_map experiment needs sweep.vertex_angle_deg and sweep.mu",
+    ),
+    "orifice_wider_than_pad": (
+        _shipped("pvc_tube_grid") + "orifice: {area_mm2: 500}\n",
+        "orifice: the orifice of area_mm2 500 (diameter 25.2 mm) must be narrower than "
+        "pad_width_m 0.016 m",
+    ),
+    "range_of_a_billion_points": (
+        _shipped("pvc_tube_grid").replace("step: 0.005}", "step: 0.0000000001}", 1),
+        "sweep.grid.x_m: more than 10000 points from start to stop by step",
+    ),
+    "too_many_trials": (
+        _shipped("pvc_tube_grid").replace("mirror_x: true", "mirror_x: true\n  seeds: "
+                                          + str(list(range(50)))),  # fmt: skip
+        "<experiment>: the sweep gives up to 326250 trials, more than the 50000",
+    ),
+}
+
+
+@pytest.mark.parametrize("case", UNRUNNABLE)
+def test_files_that_expand_could_not_run_are_refused_by_validate_and_run(case, tmp_path):
+    """Regression, issue 14: these validated, then `run` ended in a traceback (or expanded
+    forever)."""
+    text, expected = UNRUNNABLE[case]
+    path = tmp_path / f"{case}.yaml"
+    path.write_text(text)
+    code, _, err, trace = _cli(["validate", str(path)])
+    assert trace is None and code == 2
+    assert expected in err.splitlines()[0], err
+    code, _, err, trace = _cli(["run", str(path), "--out", str(tmp_path / "out")])
+    assert trace is None and code == 2 and expected in err, err
+    assert not (tmp_path / "out").exists()
+
+
 def test_many_problems_are_cut_to_a_few_lines(tmp_path):
     path = tmp_path / "keys.yaml"
     path.write_text((EXPERIMENTS_DIR / "pvc_tube_grid.yaml").read_text()
@@ -193,8 +256,8 @@ def test_many_problems_are_cut_to_a_few_lines(tmp_path):
 @pytest.mark.paper
 def test_1000_mutants_give_no_traceback_and_no_slow_answer(tmp_path):
     start = time.perf_counter()
-    failures, slowest = fuzz(1000, tmp_path, seed=10_000)
-    print(f"\n1000 mutants: {len(failures)} with problems, slowest answer {slowest:.3f} s, "
-          f"{time.perf_counter() - start:.0f} s in all")  # fmt: skip
+    failures, slowest, slowest_seed = fuzz(1000, tmp_path, seed=10_000)
+    print(f"\n1000 mutants: {len(failures)} with problems, slowest answer {slowest:.3f} s "
+          f"(seed {slowest_seed}), {time.perf_counter() - start:.0f} s in all")  # fmt: skip
     assert not failures, "\n".join(f"seed {s}: {p}" for s, ps in failures.items() for p in ps)
     assert slowest < SLOW_S
