@@ -353,6 +353,9 @@ def main(argv: list[str] | None = None) -> int:
     except CannotWrite as exc:
         print(f"suctionbench: error: {exc}", file=sys.stderr)
         return EXIT_ENGINE
+    except OSError as exc:  # another command's output path (`--mcap`, `hand export --out`)
+        print(f"suctionbench: error: {exc}", file=sys.stderr)
+        return EXIT_BAD_INPUT if exc.errno in _BAD_PATH_ERRNOS else EXIT_ENGINE
     except KeyboardInterrupt:
         print("suctionbench: interrupted", file=sys.stderr)
         return 130

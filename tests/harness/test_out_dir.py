@@ -67,6 +67,21 @@ def test_a_path_through_a_file_is_bad_input_and_writes_nothing(tmp_path, capsys)
     assert sorted(tmp_path.rglob("*")) == before
 
 
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["hand", "export", "--format", "urdf", "--out", "{file}/hand.urdf"],
+        ["trial", "--engine", "mujoco", "--mcap", "{file}/trial.mcap"],
+    ],
+    ids=["hand_export", "trial_mcap"],
+)
+def test_other_output_paths_through_a_file_are_one_line_exit_2(argv, tmp_path, capsys):
+    (tmp_path / "a_file").write_text("x")
+    code = main([a.replace("{file}", str(tmp_path / "a_file")) for a in argv])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and len(err) == 1 and err[0].startswith("suctionbench: error: "), err
+
+
 def test_a_directory_that_refuses_files_is_exit_3_before_any_trial(tmp_path, capsys, monkeypatch):
     tiny, _ = _experiments(tmp_path)
     out = tmp_path / "locked"
