@@ -6,9 +6,10 @@ file over `MAX_FILE_BYTES`, and then walks PyYAML's event stream (the SafeLoader
 does not recurse) and refuses anchors and aliases (experiment files do not need them; an alias
 bomb grows exponentially), nesting deeper than `MAX_DEPTH` levels (PyYAML's composer and
 constructor recurse, so `[[[[...` a few thousand deep would end in a `RecursionError`) and more
-than `MAX_NODES` values (the composer costs ~50 us a node in pure Python). Only then is the
-document composed and constructed by the SafeLoader (no tag runs code), and a value the
-constructor cannot read (`2019-13-45` as a date) is named with its line.
+than `MAX_NODES` values (the composer costs ~50 us a node in pure Python). Only then are the
+checked events composed and constructed by the SafeLoader's own composer and constructor (no tag
+runs code; the text is parsed once), and a value the constructor cannot read (`2019-13-45` as a
+date) is named with its line.
 """
 
 from __future__ import annotations
@@ -19,11 +20,12 @@ from typing import Any
 
 import yaml
 
-MAX_FILE_BYTES = 64 * 1024
-"""The largest experiment file read (the shipped ones are under 2 KiB)."""
+MAX_FILE_BYTES = 32 * 1024
+"""The largest experiment file read (the shipped ones are under 2 KiB; PyYAML's pure-Python
+scanner reads ~150 KiB/s)."""
 MAX_DEPTH = 12
 """The deepest nesting of mappings and lists (the shipped files nest 6 deep)."""
-MAX_NODES = 5000
+MAX_NODES = 2000
 """The most YAML values (scalars, mappings, lists) in one file (the shipped ones have < 200)."""
 
 
@@ -82,16 +84,19 @@ def _yaml_problem(name: str, exc: yaml.YAMLError) -> ExperimentError:
     return _fail(name, line, "<yaml>", f"not valid YAML: {problem}")
 
 
-def check_events(text: str, name: str) -> None:
-    """Walk the event stream: no anchor, no alias, at most `MAX_DEPTH` deep, `MAX_NODES` values.
+def check_events(text: str, name: str) -> list[yaml.Event]:
+    """The event stream, checked: no anchor, no alias, at most `MAX_DEPTH` deep, `MAX_NODES`
+    values.
 
     Raises:
         ExperimentError: at the first event over a bound, or at the first syntax error.
     """
     depth = 0
     nodes = 0
+    events: list[yaml.Event] = []
     try:
         for event in yaml.parse(text, Loader=yaml.SafeLoader):
+            events.append(event)
             if not isinstance(event, yaml.NodeEvent):
                 if isinstance(event, yaml.CollectionEndEvent):
                     depth -= 1
@@ -121,6 +126,30 @@ def check_events(text: str, name: str) -> None:
                     )  # fmt: skip
     except yaml.YAMLError as exc:
         raise _yaml_problem(name, exc) from None
+    return events
+
+
+class _Replay(yaml.composer.Composer, yaml.constructor.SafeConstructor, yaml.resolver.Resolver):
+    """The SafeLoader's composer, constructor and resolver, fed with events already parsed."""
+
+    def __init__(self, events: list[yaml.Event]):
+        self._events = events
+        self._next = 0
+        yaml.composer.Composer.__init__(self)
+        yaml.constructor.SafeConstructor.__init__(self)
+        yaml.resolver.Resolver.__init__(self)
+
+    def check_event(self, *choices) -> bool:
+        if self._next >= len(self._events):
+            return False
+        return not choices or isinstance(self._events[self._next], choices)
+
+    def peek_event(self) -> yaml.Event | None:
+        return self._events[self._next] if self._next < len(self._events) else None
+
+    def get_event(self) -> yaml.Event:
+        self._next += 1
+        return self._events[self._next - 1]
 
 
 def _line_map(root: yaml.Node | None) -> dict[tuple, int]:
@@ -182,8 +211,7 @@ def read_document(path: Path) -> tuple[Any, dict[tuple, int]]:
     text = _read_text(path)
     if not text.strip():
         raise _fail(name, None, "<file>", "empty file, expected an experiment")
-    check_events(text, name)
-    loader = yaml.SafeLoader(text)
+    loader = _Replay(check_events(text, name))
     try:
         root = loader.get_single_node()
         try:
@@ -194,6 +222,4 @@ def read_document(path: Path) -> tuple[Any, dict[tuple, int]]:
             raise _unreadable_value(name, root, exc) from None
     except yaml.YAMLError as exc:
         raise _yaml_problem(name, exc) from None
-    finally:
-        loader.dispose()
     return data, _line_map(root)

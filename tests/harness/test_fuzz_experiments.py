@@ -172,9 +172,9 @@ EXPECTED = {
     "deep_block": ":13: <yaml>: nested deeper than 12 levels",
     "alias_bomb": ":1: <yaml>: anchor &a not allowed",
     "alias": ":1: <yaml>: anchor &n not allowed",
-    "big": ":1: <file>: 70016 bytes, over the limit of 65536 bytes",
+    "big": ":1: <file>: 70016 bytes, over the limit of 32768 bytes",
     "bad_date": ":3: <yaml>: cannot read the value '2019-13-45': month must be in 1..12",
-    "many_values": ":1: <yaml>: more than 5000 values in one file",
+    "many_values": ":1: <yaml>: more than 2000 values in one file",
 }
 
 
