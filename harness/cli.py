@@ -66,7 +66,7 @@ def _usable_out_dir(out: Path) -> None:
 
 def _stopped_writing(out: Path, exc: OSError) -> CannotWrite:
     return CannotWrite(
-        f"run stopped, a write failed: {exc} (the results written before are kept in {out}; "
+        f"run stopped: {exc} (the results written before are kept in {out}; "
         "run the same command again to resume)"
     )
 

@@ -2,8 +2,10 @@
 
 For tests only (`tests/harness/test_crash_points.py`): a run started with the variable set sends
 itself SIGKILL, as `kill -9` would (no clean-up, no `finally`, workers left to the lifeline), the
-n-th time it passes `crash_point(point)`, or `ms` milliseconds later from a timer thread, while
-the code after the point runs. Unset (always, outside those tests) `crash_point` is one lookup.
+n-th time it passes `crash_point(point)`, or `ms` milliseconds later while the code after the
+point runs. The delay is a SIGALRM timer whose handler runs in the run's own thread between two
+bytecodes, so the kill lands inside that code however loaded the machine is (a timer thread
+could wake too late). Unset (always, outside those tests) `crash_point` is one lookup.
 
 The points, all in the run's own process:
 
@@ -41,6 +43,11 @@ def crash_point(name: str) -> None:
         return
     if not delay_ms:
         _kill()
-    timer = threading.Timer(float(delay_ms) / 1000.0, _kill)
-    timer.daemon = True
-    timer.start()
+    delay_s = max(float(delay_ms) / 1000.0, 1e-6)  # setitimer(0) would disarm the timer
+    try:
+        signal.signal(signal.SIGALRM, lambda *_: _kill())
+        signal.setitimer(signal.ITIMER_REAL, delay_s)
+    except (AttributeError, ValueError):  # no setitimer (Windows), or not the main thread
+        timer = threading.Timer(delay_s, _kill)
+        timer.daemon = True
+        timer.start()

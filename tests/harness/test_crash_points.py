@@ -30,8 +30,8 @@ from suctionbench.harness.runs.store import TRIALS_FILE
 
 HERE = Path(__file__).resolve().parent
 N_TRIALS = 24
-N_EARLIER = 44
-"""Trials of the earlier, complete run that a `mcap_close` case merges (~50 ms of merge)."""
+N_EARLIER = 30
+"""Trials of the earlier, complete run that a `mcap_close` case merges (~30 ms of merge)."""
 HASH = "hc"
 
 
