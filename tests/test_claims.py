@@ -59,6 +59,7 @@ def _claim(**overrides: object) -> Claim:
         "unit": "%",
         "tolerance": 20.0,
         "tolerance_reason": "grid",
+        "evidence": "model_input",
         "required": True,
         "ci": True,
         "calibrated": False,
@@ -109,7 +110,11 @@ def test_table_i_entries(published: PublishedResults) -> None:
         assert claim.kind == "value"
         assert claim.source == "Table I"
         assert claim.value == pytest.approx(mean, rel=1e-12)
-        assert claim.tolerance == pytest.approx(2.0 * mean * pct / 100.0, rel=1e-9)
+        # Engine fidelity (issue 10): the harness sets Table I's μ and measures it back, so the
+        # tolerance is engine physics, 5 % of the set μ, not twice Table I's scatter (pct).
+        assert claim.evidence == "engine_fidelity"
+        assert claim.tolerance == pytest.approx(0.05 * mean, rel=1e-9)
+        assert pct > 0.0 and "scatter" in (claim.tolerance_reason or "")
     table_claims = [c for c in published.for_experiment("friction_table") if c.metric[:3] == "mu_"]
     assert len(table_claims) == 12
 

@@ -5,6 +5,26 @@ simulation experiment can check. This module holds its schema (`Claim`, `Publish
 its loader (`load_published`), the metric vocabulary each experiment's scorer must compute
 (`METRICS`), and the pure scoring function `evaluate_claim`.
 
+Each claim says what kind of evidence its verdict is (``evidence``, `EVIDENCE`):
+
+- ``paper_result``: something the paper found that the harness reproduces by simulation
+  (region gains, the mass, pump and tilt trends). Only these make the headline score.
+- ``model_input``: a number the harness takes from the paper (pump, orifice, δ_t, the
+  analytic pinch map, the actuator limit): a check of the harness's own inputs.
+- ``engine_fidelity``: an engine honouring an input the harness sets (the measured μ against
+  the set Table I μ, the applied suction against eq. 5, the fixture pinch against eq. 7). Its
+  tolerance comes from engine physics, stated in ``tolerance_reason``, never from the
+  paper's experimental scatter.
+
+Where a ``paper_result`` quote says that something increases, enlarges, is larger or higher,
+or reduces (`STRICT_WORDS`), the comparison must fail when nothing changes: a strict operator,
+a strict trend direction, or a threshold whose bound excludes no change (``>= 10`` for a
+gain). A claim whose word is said of something else (the swept variable) says so in
+``non_strict_reason``.
+
+A ``ci: false`` claim may name, in ``ci_decided_by``, the ``ci`` claims that decide its
+effect at the CI profile instead, with the argument in its note (``Resolution: ...``).
+
 Kinds of claim, and how `evaluate_claim` decides them (``s`` is the simulated value of
 ``claim.metric``, ``tol`` is ``claim.tolerance`` or 0):
 
@@ -32,6 +52,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 from collections import Counter
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -46,8 +67,11 @@ from suctionbench.harness.runs.catalogue import EXPERIMENT_NAMES, ExperimentName
 
 __all__ = [
     "DEFAULT_PATH",
+    "EVIDENCE",
     "EXPERIMENTS",
     "METRICS",
+    "RESOLUTION_MARK",
+    "STRICT_WORDS",
     "Claim",
     "Paper",
     "PublishedResults",
@@ -71,6 +95,16 @@ Direction = Literal[
     "zero",
 ]
 VerdictName = Literal["pass", "fail", "not_run"]
+Evidence = Literal["paper_result", "model_input", "engine_fidelity"]
+
+EVIDENCE: tuple[str, ...] = ("paper_result", "model_input", "engine_fidelity")
+"""The kinds of evidence, in the order the report and ``check`` show their tables."""
+
+STRICT_WORDS = re.compile(r"\b(increas\w*|enlarg\w*|larger|higher|reduc\w*)\b", re.IGNORECASE)
+"""Words of a quote that make a ``paper_result`` comparison strict (no change must fail)."""
+
+RESOLUTION_MARK = "Resolution:"
+"""How a note starts the argument why the CI profile cannot decide a ``ci: false`` claim."""
 
 EXPERIMENTS: tuple[str, ...] = EXPERIMENT_NAMES
 
@@ -220,10 +254,15 @@ class Claim(BaseModel):
         high: Upper end of a ``range`` claim.
         condition: Which slice of the experiment's results the metric is taken on (e.g.
             ``{material: acrylic, medium: water}``). The scorer resolves it.
-        required: Whether ``check`` must fail when this claim fails.
+        evidence: ``paper_result``, ``model_input`` or ``engine_fidelity`` (module docstring).
+        required: Whether ``check`` must fail when this claim fails (or is not run).
         ci: Whether the coarse CI profile scores this claim.
         calibrated: Whether the hand model's free parameters were fitted on this claim.
         note: Free text. Required for claims that are not required or are calibrated.
+        non_strict_reason: Why a ``paper_result`` whose quote has a word of `STRICT_WORDS`
+            compares non-strictly (the word is said of something else).
+        ci_decided_by: For a ``ci: false`` claim, the ``ci`` claims that decide its effect at
+            the CI profile; the note then gives the argument (`RESOLUTION_MARK`).
     """
 
     model_config = ConfigDict(extra="forbid", strict=True, frozen=True)
@@ -245,10 +284,13 @@ class Claim(BaseModel):
     low: FiniteFloat | None = None
     high: FiniteFloat | None = None
     condition: dict[str, str | float] | None = None
+    evidence: Evidence
     required: bool
     ci: bool
     calibrated: bool
     note: NonEmptyStr | None = None
+    non_strict_reason: NonEmptyStr | None = None
+    ci_decided_by: Annotated[list[ClaimId], Field(min_length=1)] | None = None
 
     @model_validator(mode="after")
     def _check_consistency(self) -> Claim:
@@ -282,7 +324,45 @@ class Claim(BaseModel):
             raise ValueError("a claim that is not required needs a note saying why")
         if self.calibrated and self.note is None:
             raise ValueError("a calibrated claim needs a note saying what was fitted on it")
+        if self.evidence == "engine_fidelity" and self.tolerance_reason is None:
+            raise ValueError(
+                "an engine_fidelity claim needs a tolerance_reason: the engine physics its "
+                "tolerance or bound comes from"
+            )
+        self._check_strict()
+        if self.ci_decided_by is not None:
+            if self.ci:
+                raise ValueError("ci_decided_by is for a claim that CI does not score (ci: false)")
+            if self.note is None or RESOLUTION_MARK not in self.note:
+                raise ValueError(
+                    f"a claim with ci_decided_by needs its argument in the note "
+                    f"({RESOLUTION_MARK!r} ...)"
+                )
         return self
+
+    def _check_strict(self) -> None:
+        """A ``paper_result`` that says "increases" (`STRICT_WORDS`) must fail on no change."""
+        if self.evidence != "paper_result":
+            return
+        word = STRICT_WORDS.search(self.quote)
+        if word is None:
+            return
+        loose = ""
+        if self.kind == "ordering" and self.op in ("<=", ">="):
+            loose = f"op {self.op!r} passes when both sides are equal"
+        elif self.kind == "trend" and self.direction not in _STRICT_DIRECTIONS:
+            loose = f"direction {self.direction!r} passes when nothing changes"
+        elif self.kind == "threshold" and self.bound is not None:
+            if (self.op == ">=" and self.bound <= 0.0) or (self.op == "<=" and self.bound >= 0.0):
+                loose = f"'{self.op} {self.bound:g}' passes when nothing changes"
+        if loose and self.non_strict_reason is None:
+            raise ValueError(
+                f"the quote says {word.group(0)!r}, so a paper_result must compare strictly: "
+                f"{loose} (use '>' / '<', a strict trend, or a bound that excludes no change; "
+                "or say in non_strict_reason what the word is said of)"
+            )
+        if not loose and self.non_strict_reason is not None:
+            raise ValueError("non_strict_reason is only for a non-strict comparison")
 
 
 class Paper(BaseModel):
@@ -311,6 +391,13 @@ class PublishedResults(BaseModel):
         duplicates = sorted(i for i, n in Counter(c.id for c in self.claims).items() if n > 1)
         if duplicates:
             raise ValueError(f"duplicate claim ids: {', '.join(duplicates)}")
+        by_id = {c.id: c for c in self.claims}
+        for claim in self.claims:
+            for other in claim.ci_decided_by or []:
+                if other not in by_id:
+                    raise ValueError(f"{claim.id}: ci_decided_by names no claim {other!r}")
+                if not by_id[other].ci:
+                    raise ValueError(f"{claim.id}: ci_decided_by {other!r} is not a ci claim")
         return self
 
     def for_experiment(self, name: str) -> list[Claim]:
@@ -357,6 +444,12 @@ class PublishedResults(BaseModel):
     def calibrated(self) -> list[Claim]:
         """Returns the claims that the hand model was fitted on (not validation)."""
         return [c for c in self.claims if c.calibrated]
+
+    def of_evidence(self, evidence: str) -> list[Claim]:
+        """Returns the claims of one kind of evidence (`EVIDENCE`), in file order."""
+        if evidence not in EVIDENCE:
+            raise ValueError(f"unknown evidence {evidence!r}; known: {', '.join(EVIDENCE)}")
+        return [c for c in self.claims if c.evidence == evidence]
 
 
 def load_published(path: str | os.PathLike[str] | None = None) -> PublishedResults:

@@ -2,6 +2,10 @@
 # Schema and metric vocabulary: harness/scoring/claims.py. Quotes are verbatim; " … " marks where a
 # figure caption interrupts the sentence in the text. Gains are in %, their tolerances in
 # percentage points. All claims are held-out validation except the one marked calibrated.
+# evidence: paper_result (the paper found it; the harness reproduces it by simulation; only
+# these make the headline), model_input (a number the harness takes from the paper: a check
+# of its inputs), engine_fidelity (an engine honouring an input the harness sets; tolerances
+# from engine physics, never from the paper's scatter).
 schema_version: 1
 paper:
   title: Tunable Contact Conditions and Grasp Hydrodynamics Using Gentle Fingertip Suction
@@ -22,6 +26,7 @@ claims:
     unit: L/min
     tolerance: 0.05
     tolerance_reason: Model input; half a unit of the last published digit.
+    evidence: model_input
     required: true
     ci: true
     calibrated: false
@@ -36,6 +41,7 @@ claims:
     unit: N
     tolerance: 0.05
     tolerance_reason: F(δ ≤ 0) = F_max is a model input; half a unit of the last published digit.
+    evidence: model_input
     required: true
     ci: true
     calibrated: false
@@ -50,6 +56,7 @@ claims:
     unit: mm^2
     tolerance: 0.5
     tolerance_reason: Model input; half a unit of the last published digit.
+    evidence: model_input
     required: true
     ci: true
     calibrated: false
@@ -66,6 +73,7 @@ claims:
     tolerance_reason: >-
       The text rounds to whole millimetres; the 21 mm² area gives d1 = 5.171 mm, which the
       model uses. Half a millimetre covers that rounding.
+    evidence: model_input
     required: true
     ci: true
     calibrated: false
@@ -82,6 +90,7 @@ claims:
     tolerance_reason: >-
       1 % of the eq-6 value. It is closed form in the inputs, so the margin only absorbs the
       rounding of d1 and Q in this file.
+    evidence: model_input
     required: true
     ci: true
     calibrated: false
@@ -103,6 +112,7 @@ claims:
     tolerance_reason: >-
       F(δ_t) = F_max/3 = 0.4 N holds by construction for both branches of eq. (5). Only
       floating-point rounding is allowed.
+    evidence: model_input
     required: true
     ci: true
     calibrated: false
@@ -116,6 +126,7 @@ claims:
     op: <=
     bound: 1.0e-6
     unit: '1'
+    evidence: model_input
     required: true
     ci: true
     calibrated: false
@@ -132,6 +143,12 @@ claims:
     op: <=
     bound: 1.0e-6
     unit: '1'
+    tolerance_reason: >-
+      The harness computes eq. (5) once and hands the force to each engine as an external force
+      on the two bodies; an engine applies an external force as given (it enters the momentum
+      balance unchanged), so the force read back differs only by floating-point rounding, many
+      orders of magnitude below 1e-6 F_max.
+    evidence: engine_fidelity
     required: true
     ci: true
     calibrated: false
@@ -154,15 +171,18 @@ claims:
       pair is several % of the area. The hand model is not the paper's SimGrasp model: its
       contact model and joint stiffnesses are estimated. The paper's 34 % is one simulated
       number with no reported spread.
+    evidence: paper_result
     required: true
-    ci: false
+    ci: true
     calibrated: true
     note: >-
       Calibration target. The hand model's one fitted parameter, a common scale on the three
       spring preloads (hand_description/mechanics.yaml), was chosen on this claim with
-      scripts/calibrate.py, the same value for every engine; so this claim is calibration,
-      not agreement. All other claims are held-out validation.
-      Not scored in CI: the CI profile's 4 cm grid cannot resolve a change of a few cells at the region's edge; scored at the quick and paper profiles.
+      scripts/calibrate.py, the same value for every engine; so this claim is calibration, not
+      agreement. All other claims are held-out validation. CI restored (issue 10): the flag was
+      switched off in commit 1ddb681 when the claim failed at the CI grid, which is no reason to
+      stop scoring it. At the CI profile's 4 cm grid a mirrored cell pair (32 cm²) is 13 % or more of a region, so the CI verdict is coarse; a CI failure is recorded in results/baselines/ci.json
+      as an expected failure with its number, and the quick and paper profiles score it on finer grids.
 
   - id: pvc_tube_grid.drag_gain_pct
     experiment: pvc_tube_grid
@@ -172,12 +192,15 @@ claims:
     kind: trend
     direction: positive
     unit: '%'
+    evidence: paper_result
     required: true
-    ci: false
+    ci: true
     calibrated: false
     note: >-
       100 (A_drag / A_no_hydrodynamics − 1). The paper gives no size for this effect, so a
-      coarse grid may not resolve it.
+      coarse grid may not resolve it. Scored in CI (issue 10): every paper result of an
+      acquisition experiment is scored at the CI profile, so that CI shows what it decides and
+      what it does not.
 
   - id: pvc_tube_grid.area_drag_suction_ge_drag
     experiment: pvc_tube_grid
@@ -185,12 +208,17 @@ claims:
     source: Sec. IV-A, Fig. 7
     quote: 'Suction increases the grasp region area by 34%.'
     kind: ordering
-    op: '>='
+    op: '>'
     other_metric: area_drag_m2
     unit: m^2
+    evidence: paper_result
     required: true
     ci: true
     calibrated: false
+    note: >-
+      Strict (issue 10): the paper says suction increases the region, so equal areas (a 0 %
+      gain) fail; the claim was '>=' until then. The id keeps its old name, which
+      experiments/pvc_tube_grid.yaml and earlier runs refer to.
 
   - id: pvc_tube_grid.closing_time_s
     experiment: pvc_tube_grid
@@ -202,6 +230,7 @@ claims:
     unit: s
     tolerance: 0.2
     tolerance_reason: The paper says "≈ 1 s". ±20 % allows for the hand settling on the object.
+    evidence: model_input
     required: true
     ci: true
     calibrated: false
@@ -218,6 +247,7 @@ claims:
     tolerance_reason: >-
       The paper says "approximately", and the value describes the real hand. The simulated
       speed follows from the ≈ 1 s closing schedule and the finger geometry.
+    evidence: model_input
     required: false
     ci: true
     calibrated: false
@@ -232,6 +262,7 @@ claims:
     op: <=
     bound: 1.0e+6
     unit: '1'
+    evidence: model_input
     required: false
     ci: true
     calibrated: false
@@ -249,13 +280,16 @@ claims:
     op: '>='
     other_metric: ray_reach_drag_12deg_m
     unit: m
+    evidence: paper_result
     required: false
-    ci: false
+    ci: true
     calibrated: false
     note: >-
       Farthest successful start along the 12° ray, with drag + suction vs drag only. Not
-      required: the paper reports only experimental dots along the ray, which were sensitive
-      to out-of-plane orientation.
+      required: the paper reports only experimental dots along the ray, which were sensitive to
+      out-of-plane orientation. Scored in CI (issue 10): every paper result of an acquisition
+      experiment is scored at the CI profile, so that CI shows what it decides and what it does
+      not. At the CI grid the reach is that of the grid cells on the ray (4 cm apart).
 
   - id: pvc_tube_grid.ray_30deg_suction_reach
     experiment: pvc_tube_grid
@@ -266,10 +300,15 @@ claims:
     op: '>='
     other_metric: ray_reach_drag_30deg_m
     unit: m
+    evidence: paper_result
     required: false
-    ci: false
+    ci: true
     calibrated: false
-    note: Same as the 12° ray, on the 30° ray. Not required, for the same reason.
+    note: >-
+      Same as the 12° ray, on the 30° ray. Not required, for the same reason. Scored in CI
+      (issue 10): every paper result of an acquisition experiment is scored at the CI profile,
+      so that CI shows what it decides and what it does not. At the CI grid the reach is that of
+      the grid cells on the ray (4 cm apart).
 
   # ---------------------------------------------------------------- mass_sweep
   - id: mass_sweep.area_no_suction_vs_mass
@@ -284,10 +323,15 @@ claims:
     tolerance_reason: >-
       One mirrored pair of 1-cm cells (2 × 1e-4 m²) per mass step. The paper notes that the
       region at intermediate mass is irregular.
+    evidence: paper_result
     required: true
-    ci: false
+    ci: true
     calibrated: false
-    note: The simulated value is the largest successive area increase as mass grows.
+    note: >-
+      The simulated value is the largest successive area increase as mass grows. Scored in CI
+      (issue 10): every paper result of an acquisition experiment is scored at the CI profile,
+      so that CI shows what it decides and what it does not. The CI sweep has two masses (0.1
+      and 10 kg): one step.
 
   - id: mass_sweep.area_suction_vs_mass
     experiment: mass_sweep
@@ -299,9 +343,14 @@ claims:
     unit: m^2
     tolerance: 2.0e-4
     tolerance_reason: One mirrored pair of 1-cm cells (2 × 1e-4 m²) per mass step.
+    evidence: paper_result
     required: true
-    ci: false
+    ci: true
     calibrated: false
+    note: >-
+      Scored in CI (issue 10): every paper result of an acquisition experiment is scored at the
+      CI profile, so that CI shows what it decides and what it does not. The CI sweep has two
+      masses (0.1 and 10 kg): one step.
 
   - id: mass_sweep.suction_gain_vs_mass
     experiment: mass_sweep
@@ -310,17 +359,24 @@ claims:
     quote: 'As a cylindrical object increases in mass, but remains the same size, the influence of suction on grasp region diminishes.'
     kind: trend
     direction: non_increasing
+    non_strict_reason: >-
+      The quote's "increases" is said of the mass, the swept variable; the claim is that the
+      gain diminishes, which can plateau at zero above 2 kg (Fig. 9), so the trend is
+      non-increasing.
     unit: '%'
     tolerance: 5.0
     tolerance_reason: >-
       5 percentage points per mass step. A gain is a ratio of two grid counts, and the
       1-kg region is irregular (Sec. IV-B).
+    evidence: paper_result
     required: false
-    ci: false
+    ci: true
     calibrated: false
     note: >-
       Not required. The gain is noisy at intermediate masses, and the pump sweep finds those
-      masses the most sensitive.
+      masses the most sensitive. Scored in CI (issue 10): every paper result of an acquisition
+      experiment is scored at the CI profile, so that CI shows what it decides and what it does
+      not. The CI sweep has two masses (0.1 and 10 kg): one step.
 
   - id: mass_sweep.suction_gain_pct_at_10kg
     experiment: mass_sweep
@@ -334,11 +390,14 @@ claims:
     tolerance_reason: >-
       ±5 percentage points, about one boundary cell pair of the 10-kg region on the 1-cm
       grid.
+    evidence: paper_result
     required: true
-    ci: false
+    ci: true
     calibrated: false
     note: >-
-      Not scored in CI: the CI profile's 4 cm grid cannot resolve a change of a few cells at the region's edge; scored at the quick and paper profiles.
+      CI restored (issue 10): the flag was switched off in commit c4e91d4 when the claim failed
+      at the CI grid, which is no reason to stop scoring it. At the CI profile's 4 cm grid a mirrored cell pair (32 cm²) is 13 % or more of a region, so the CI verdict is coarse; a CI failure is
+      recorded in results/baselines/ci.json as an expected failure with its number, and the quick and paper profiles score it on finer grids.
 
   - id: mass_sweep.max_suction_gain_pct_above_2kg
     experiment: mass_sweep
@@ -352,12 +411,15 @@ claims:
     tolerance_reason: >-
       "No notable effect" is read as at most 10 % gain (twice the ±5 pp "no change" band at
       10 kg), since masses just above 2 kg still show a residual gain in Fig. 9.
+    evidence: paper_result
     required: true
-    ci: false
+    ci: true
     calibrated: false
     note: >-
-      The maximum gain over swept masses > 2 kg. It needs masses near 2 kg and the fine grid,
-      so CI does not score it.
+      The maximum gain over swept masses > 2 kg. Scored in CI (issue 10): every paper result of
+      an acquisition experiment is scored at the CI profile, so that CI shows what it decides
+      and what it does not. The CI sweep has only 10 kg above 2 kg, so at CI this is the 10 kg
+      gain on the 4 cm grid; the masses near 2 kg are scored at the quick and paper profiles.
 
   - id: mass_sweep.suction_gain_pct_at_1kg
     experiment: mass_sweep
@@ -369,9 +431,15 @@ claims:
     bound: 10.0
     unit: '%'
     tolerance_reason: '"Substantial" is read as at least 10 % gain, twice the ±5 pp "no change" band.'
+    evidence: paper_result
     required: true
-    ci: false
+    ci: true
     calibrated: false
+    note: >-
+      Scored in CI (issue 10): every paper result of an acquisition experiment is scored at the
+      CI profile, so that CI shows what it decides and what it does not. The CI sweep has no 1
+      kg mass (0.1 and 10 kg only), so the CI row is not run and the baseline records that as an
+      expected failure: CI does not decide this claim.
 
   - id: mass_sweep.min_suction_gain_pct_below_1kg
     experiment: mass_sweep
@@ -385,11 +453,14 @@ claims:
     tolerance_reason: >-
       "Substantial" is read as at least 10 % gain. It is applied to masses below 1 kg
       rather than below 2 kg, because the gain must fade to "not notable" at 2 kg.
+    evidence: paper_result
     required: true
-    ci: false
+    ci: true
     calibrated: false
     note: >-
-      Not scored in CI: the CI profile's 4 cm grid cannot resolve a change of a few cells at the region's edge; scored at the quick and paper profiles.
+      CI restored (issue 10): the flag was switched off in commit 1ddb681 when the claim failed
+      at the CI grid, which is no reason to stop scoring it. At the CI profile's 4 cm grid a mirrored cell pair (32 cm²) is 13 % or more of a region, so the CI verdict is coarse; a CI failure is
+      recorded in results/baselines/ci.json as an expected failure with its number, and the quick and paper profiles score it on finer grids.
 
   - id: mass_sweep.area_ratio_50g_to_100g
     experiment: mass_sweep
@@ -403,10 +474,15 @@ claims:
     tolerance_reason: >-
       ±10 %, a few boundary cells of a region of order 100 cells on the 1-cm grid. The hand
       model differs from SimGrasp.
+    evidence: paper_result
     required: true
-    ci: false
+    ci: true
     calibrated: false
-    note: Ratio of the no-suction region areas at 50 g and 100 g.
+    note: >-
+      Ratio of the no-suction region areas at 50 g and 100 g. Scored in CI (issue 10): every
+      paper result of an acquisition experiment is scored at the CI profile, so that CI shows
+      what it decides and what it does not. The CI sweep has no 50 g mass, so the CI row is not
+      run and the baseline records that as an expected failure: CI does not decide this claim.
 
   - id: mass_sweep.suction_gain_plateau_50g_to_100g
     experiment: mass_sweep
@@ -418,13 +494,16 @@ claims:
     unit: '%'
     tolerance: 5.0
     tolerance_reason: ±5 percentage points, the same "no change" band as at 10 kg.
+    evidence: paper_result
     required: false
-    ci: false
+    ci: true
     calibrated: false
     note: >-
-      gain(50 g) − gain(100 g). Not required: it is a difference of two grid-count ratios,
-      and the paper warns that flows induced by finger motion, which it does not model,
-      matter most for light objects.
+      gain(50 g) − gain(100 g). Not required: it is a difference of two grid-count ratios, and
+      the paper warns that flows induced by finger motion, which it does not model, matter most
+      for light objects. Scored in CI (issue 10): every paper result of an acquisition
+      experiment is scored at the CI profile, so that CI shows what it decides and what it does
+      not. The CI sweep has no 50 g mass, so the CI row is not run.
 
   - id: mass_sweep.drag_to_inertia_ratio_at_100g
     experiment: mass_sweep
@@ -436,12 +515,15 @@ claims:
     high: 31.62
     unit: '1'
     tolerance_reason: '"An order of magnitude" is read as 10 within half a decade: [10^0.5, 10^1.5].'
+    evidence: paper_result
     required: false
-    ci: false
+    ci: true
     calibrated: false
     note: >-
-      Peak |F_drag| over peak |m a| of the 100-g cylinder during acquisition. Not required:
-      the paper does not define "object inertia".
+      Peak |F_drag| over peak |m a| of the 100-g cylinder during acquisition. Not required: the
+      paper does not define "object inertia". Scored in CI (issue 10): every paper result of an
+      acquisition experiment is scored at the CI profile, so that CI shows what it decides and
+      what it does not.
 
   # ---------------------------------------------------------------- pump_sweep
   - id: pump_sweep.suction_gain_vs_pump_scale
@@ -452,13 +534,16 @@ claims:
     kind: trend
     direction: increasing
     unit: '%'
+    evidence: paper_result
     required: true
-    ci: false
+    ci: true
     calibrated: false
     note: >-
-      The simulated value is the smallest successive step of the mass-averaged gain as the
-      pump scale grows.
-      Not scored in CI: the CI profile's 4 cm grid cannot resolve a change of a few cells at the region's edge; scored at the quick and paper profiles.
+      The simulated value is the smallest successive step of the mass-averaged gain as the pump
+      scale grows. The CI sweep has one mass (1 kg) and the scales 1 and 5. CI restored (issue
+      10): the flag was switched off in commit 1ddb681 when the claim failed at the CI grid,
+      which is no reason to stop scoring it. At the CI profile's 4 cm grid a mirrored cell pair (32 cm²) is 13 % or more of a region, so the CI verdict is coarse; a CI failure is recorded in
+      results/baselines/ci.json as an expected failure with its number, and the quick and paper profiles score it on finer grids.
 
   - id: pump_sweep.nonlinear_in_mass
     experiment: pump_sweep
@@ -472,12 +557,16 @@ claims:
     tolerance_reason: >-
       R² ≤ 0.9 for a straight-line fit of sensitivity vs mass. A peaked curve, as in
       Fig. 10, fits a line poorly.
+    evidence: paper_result
     required: false
-    ci: false
+    ci: true
     calibrated: false
     note: >-
-      Sensitivity = d(gain)/d(pump scale) per mass (least squares over scales). Not
-      required: this project, not the paper, defines the nonlinearity measure.
+      Sensitivity = d(gain)/d(pump scale) per mass (least squares over scales). Not required:
+      this project, not the paper, defines the nonlinearity measure. Scored in CI (issue 10):
+      every paper result of an acquisition experiment is scored at the CI profile, so that CI
+      shows what it decides and what it does not. The CI sweep has one mass (1 kg), so the CI
+      row is not run.
 
   - id: pump_sweep.most_sensitive_mass_kg
     experiment: pump_sweep
@@ -488,12 +577,16 @@ claims:
     low: 0.5
     high: 2.0
     unit: kg
+    evidence: paper_result
     required: true
-    ci: false
+    ci: true
     calibrated: false
     note: >-
-      The mass with the largest sensitivity d(gain)/d(pump scale). The swept masses must
-      include points inside [0.5, 2] kg and on both sides of it.
+      The mass with the largest sensitivity d(gain)/d(pump scale). The swept masses must include
+      points inside [0.5, 2] kg and on both sides of it. Scored in CI (issue 10): every paper
+      result of an acquisition experiment is scored at the CI profile, so that CI shows what it
+      decides and what it does not. The CI sweep has one mass (1 kg), so the CI row is not run
+      and the baseline records that as an expected failure: CI does not decide this claim.
 
   - id: pump_sweep.gain_at_10kg_with_strongest_pump
     experiment: pump_sweep
@@ -503,12 +596,15 @@ claims:
     kind: trend
     direction: positive
     unit: '%'
+    evidence: paper_result
     required: false
-    ci: false
+    ci: true
     calibrated: false
     note: >-
-      Gain at 10 kg with the largest pump scale in the sweep. Not required: the paper gives
-      no Fig. 10 scale at which this appears.
+      Gain at 10 kg with the largest pump scale in the sweep. Not required: the paper gives no
+      Fig. 10 scale at which this appears. Scored in CI (issue 10): every paper result of an
+      acquisition experiment is scored at the CI profile, so that CI shows what it decides and
+      what it does not. The CI sweep has no 10 kg mass, so the CI row is not run.
 
   # ---------------------------------------------------------------- tilt_5deg
   - id: tilt_5deg.suction_gain_pct_aligned
@@ -519,11 +615,14 @@ claims:
     kind: trend
     direction: positive
     unit: '%'
+    evidence: paper_result
     required: true
-    ci: false
+    ci: true
     calibrated: false
     note: >-
-      Not scored in CI: the CI profile's 4 cm grid cannot resolve a change of a few cells at the region's edge; scored at the quick and paper profiles.
+      CI restored (issue 10): the flag was switched off in commit 1ddb681 when the claim failed
+      at the CI grid, which is no reason to stop scoring it. At the CI profile's 4 cm grid a mirrored cell pair (32 cm²) is 13 % or more of a region, so the CI verdict is coarse; a CI failure is
+      recorded in results/baselines/ci.json as an expected failure with its number, and the quick and paper profiles score it on finer grids.
 
   - id: tilt_5deg.suction_gain_pct_tilted
     experiment: tilt_5deg
@@ -533,10 +632,14 @@ claims:
     kind: trend
     direction: positive
     unit: '%'
+    evidence: paper_result
     required: true
-    ci: false
+    ci: true
     calibrated: false
-    note: The tilted gain is smaller than the aligned one, so a coarse grid may not resolve it.
+    note: >-
+      The tilted gain is smaller than the aligned one, so a coarse grid may not resolve it.
+      Scored in CI (issue 10): every paper result of an acquisition experiment is scored at the
+      CI profile, so that CI shows what it decides and what it does not.
 
   - id: tilt_5deg.gain_reduced_by_tilt
     experiment: tilt_5deg
@@ -544,12 +647,17 @@ claims:
     source: Sec. IV-D, Fig. 11
     quote: 'The effect of suction flow on the grasp region reduces with rotational misalignment.'
     kind: ordering
-    op: <=
+    op: <
     other_metric: suction_gain_pct_aligned
     unit: '%'
+    evidence: paper_result
     required: true
-    ci: false
+    ci: true
     calibrated: false
+    note: >-
+      Scored in CI (issue 10): every paper result of an acquisition experiment is scored at the
+      CI profile, so that CI shows what it decides and what it does not. Strict (issue 10): the
+      paper says the effect reduces, so an equal gain fails; the claim was '<=' until then.
 
   - id: tilt_5deg.two_finger_grasp_count_tilted
     experiment: tilt_5deg
@@ -560,12 +668,15 @@ claims:
     op: '>='
     bound: 1.0
     unit: count
+    evidence: paper_result
     required: false
-    ci: false
+    ci: true
     calibrated: false
     note: >-
-      Not required. Two-finger grasps appear only at a few edge cells and depend on the
-      contact details of the hand model.
+      Not required. Two-finger grasps appear only at a few edge cells and depend on the contact
+      details of the hand model. Scored in CI (issue 10): every paper result of an acquisition
+      experiment is scored at the CI profile, so that CI shows what it decides and what it does
+      not.
 
   - id: tilt_5deg.two_finger_grasps_near_edge
     experiment: tilt_5deg
@@ -577,13 +688,16 @@ claims:
     bound: 2.0
     unit: cells
     tolerance_reason: '"Near the edges" is read as within two grid cells of the region boundary, on average.'
+    evidence: paper_result
     required: false
-    ci: false
+    ci: true
     calibrated: false
     note: >-
-      Mean distance, in grid cells, from each two-finger grasp cell to the nearest cell
-      outside the acquisition region. It is not run when there are no two-finger grasps.
-      Not required, for the same reason as the count.
+      Mean distance, in grid cells, from each two-finger grasp cell to the nearest cell outside
+      the acquisition region. It is not run when there are no two-finger grasps. Not required,
+      for the same reason as the count. Scored in CI (issue 10): every paper result of an
+      acquisition experiment is scored at the CI profile, so that CI shows what it decides and
+      what it does not.
 
   # ---------------------------------------------------------------- triangle_pinch
   - id: triangle_pinch.limit_angle_no_suction_deg
@@ -597,15 +711,21 @@ claims:
     unit: deg
     tolerance: 1.0
     tolerance_reason: >-
-      One degree, the vertex-angle step of the paper-profile sweep. A coarser sweep needs a
-      wider band.
+      The fixture sets Table I's μ for acrylic in water; an engine honouring it ejects the prism
+      at α = atan μ, inside [atan 0.20, atan 0.34]. An exact Coulomb cone adds no error of its
+      own, so the 1° band is the resolution of the measurement, the vertex-angle step of the
+      sweep (1-2° at the CI and quick profiles, 1° at the paper profile).
+    evidence: engine_fidelity
     required: true
     ci: true
     calibrated: false
     note: >-
-      Bounds are atan(0.20) = 11.31° and atan(0.34) = 18.78°: the Table I dynamic and static
-      μ for acrylic in water, assuming the triangles are acrylic.
-      Scored in CI: the CI profile's pinch angles resolve it to 1-2 deg.
+      Bounds are atan(0.20) = 11.31° and atan(0.34) = 18.78°: the Table I dynamic and static μ
+      for acrylic in water, assuming the triangles are acrylic. Scored in CI: the CI profile's
+      pinch angles resolve it to 1-2 deg. Engine fidelity, not a paper result (issue 10): the
+      trial is today's fixture pinch, two pads that press with the commanded squeeze and the μ
+      set to Table I, so it checks that an engine honours eq. (7) with the inputs it was given;
+      the pinch by the hand (Figs. 13-15) is issue 10.4.
 
   - id: triangle_pinch.limit_angle_higher_with_suction
     experiment: triangle_pinch
@@ -616,9 +736,20 @@ claims:
     op: '>'
     other_metric: limit_angle_no_suction_deg
     unit: deg
+    tolerance_reason: >-
+      With the suction reaction on the pads, eq. (7) raises the limit angle above atan μ for any
+      μ; an engine that applies the harness's suction force as given reproduces the rise, and a
+      rise smaller than one swept angle step would show as equal limits, so the comparison is
+      strict with no tolerance.
+    evidence: engine_fidelity
     required: true
     ci: true
     calibrated: false
+    note: >-
+      Engine fidelity, not a paper result (issue 10): the trial is today's fixture pinch, two
+      pads that press with the commanded squeeze and the μ set to Table I, so it checks that an
+      engine honours eq. (7) with the inputs it was given; the pinch by the hand (Figs. 13-15)
+      is issue 10.4.
 
   - id: triangle_pinch.limit_angle_increase_deg
     experiment: triangle_pinch
@@ -630,16 +761,22 @@ claims:
     bound: 3.0
     unit: deg
     tolerance_reason: >-
-      "Much higher" is read as at least 3°. From the squeeze limit with the most pessimistic
-      inputs (dynamic μ, full 5.5 N squeeze), eq. (7) predicts 16.39° − 11.31° = 5.08°.
+      Eq. (7) with the fixture's inputs (dynamic μ 0.23 with suction, 0.20 without, 5.5 N
+      squeeze, F_s = 1.2 N) predicts a rise of 16.39° − 11.31° = 5.08°. An engine honouring the
+      inputs reproduces it to within one vertex-angle step of the sweep (2° at the CI and quick
+      profiles), so at least 3° is required.
+    evidence: engine_fidelity
     required: false
     ci: false
     calibrated: false
     note: >-
-      limit_angle_suction_deg − limit_angle_no_suction_deg. The suction limit is from
-      tan α = F_a μ / (F_a − F_s), with F_a = 5.5 N, F_s = 1.2 N and μ = 0.23 (acrylic,
-      suction, dynamic), against atan(0.20) without suction. Not required: the real maximum
-      pinch force changes with finger pose.
+      limit_angle_suction_deg − limit_angle_no_suction_deg. The suction limit is from tan α =
+      F_a μ / (F_a − F_s), with F_a = 5.5 N, F_s = 1.2 N and μ = 0.23 (acrylic, suction,
+      dynamic), against atan(0.20) without suction. Not required: the real maximum pinch force
+      changes with finger pose. Engine fidelity, not a paper result (issue 10): the trial is
+      today's fixture pinch, two pads that press with the commanded squeeze and the μ set to
+      Table I, so it checks that an engine honours eq. (7) with the inputs it was given; the
+      pinch by the hand (Figs. 13-15) is issue 10.4.
 
   - id: triangle_pinch.squeeze_limit_rmse_dynamic_n
     experiment: triangle_pinch
@@ -648,20 +785,27 @@ claims:
     quote: 'Sensor details can be found in [11]; estimated accuracy in the pinch force is approximately ± 0.3 N.'
     kind: threshold
     op: <=
-    bound: 0.3
+    bound: 0.05
     unit: N
     tolerance: 0.0
     tolerance_reason: >-
-      The bound is the pinch sensor's ±0.3 N accuracy, the resolution at which the paper
-      compared its data with eq. (7). No extra tolerance is added, so the squeeze-ramp
-      increment must stay well below 0.3 N.
+      Engine physics, not the pinch sensor's ±0.3 N (issue 10): the squeeze ramps at 2 N/s, 2 mN
+      per 1 ms step, and the ejection is dated at the last step with the prism slower than 1
+      mm/s; before slip the prism creeps at about 0.2 mm/s on the pads' tangential compliance,
+      so an engine honouring eq. (7) with the set μ ejects within about 20 ms (0.04 N of ramp)
+      of the predicted squeeze. 0.05 N bounds that; a larger RMS is the engine's contact
+      (softness, cone, solver) moving the limit.
+    evidence: engine_fidelity
     required: true
     ci: false
     calibrated: false
     note: >-
       RMS difference between the squeeze force at ejection with suction and the eq-7/Fig. 15
-      limit F_s sin α / (sin α − μ cos α), with the Table I dynamic μ (acrylic, suction),
-      over the vertex angles above α_c.
+      limit F_s sin α / (sin α − μ cos α), with the Table I dynamic μ (acrylic, suction), over
+      the vertex angles above α_c. Engine fidelity, not a paper result (issue 10): the trial is
+      today's fixture pinch, two pads that press with the commanded squeeze and the μ set to
+      Table I, so it checks that an engine honours eq. (7) with the inputs it was given; the
+      pinch by the hand (Figs. 13-15) is issue 10.4.
 
   - id: triangle_pinch.dynamic_mu_fits_better
     experiment: triangle_pinch
@@ -672,13 +816,22 @@ claims:
     op: <=
     other_metric: squeeze_limit_rmse_static_n
     unit: N
+    tolerance_reason: >-
+      The fixture's runs set the dynamic μ, whose eq-7 limit lies about 1.9 N from the static
+      one, far beyond the 0.05 N an engine honouring μ may miss by; no tolerance.
+    evidence: engine_fidelity
     required: false
     ci: false
     calibrated: false
     note: >-
       Not required. In the experiments, contact disturbances from the compliant hand keep the
       contact sliding. A simulated contact may stay static until ejection, in which case the
-      static-μ prediction fits better.
+      static-μ prediction fits better. In the fixture pinch the runs are made with the dynamic μ
+      and compared with the dynamic- and static-μ predictions, so this checks that the engine
+      honours the μ it was given. Engine fidelity, not a paper result (issue 10): the trial is
+      today's fixture pinch, two pads that press with the commanded squeeze and the μ set to
+      Table I, so it checks that an engine honours eq. (7) with the inputs it was given; the
+      pinch by the hand (Figs. 13-15) is issue 10.4.
 
   - id: triangle_pinch.dynamic_prediction_conservative
     experiment: triangle_pinch
@@ -689,13 +842,21 @@ claims:
     op: '>='
     bound: 0.5
     unit: '1'
-    tolerance_reason: '"Mostly" is read as at least half of the tested vertex angles.'
+    tolerance_reason: >-
+      An engine honouring the set μ ejects at the eq-7 limit, and the slip detector's lag only
+      dates ejection later, so its limits lie at or above the prediction; at least half of the
+      angles leaves room for soft-contact creep ejecting early at some of them.
+    evidence: engine_fidelity
     required: false
     ci: false
     calibrated: false
     note: >-
       Fraction of the tested vertex angles where the simulated squeeze limit is at least the
-      dynamic-μ prediction. Not required, for the same reason as dynamic_mu_fits_better.
+      dynamic-μ prediction. Not required, for the same reason as dynamic_mu_fits_better. Engine
+      fidelity, not a paper result (issue 10): the trial is today's fixture pinch, two pads that
+      press with the commanded squeeze and the μ set to Table I, so it checks that an engine
+      honours eq. (7) with the inputs it was given; the pinch by the hand (Figs. 13-15) is issue
+      10.4.
 
   - id: triangle_pinch.max_pinch_force_n
     experiment: triangle_pinch
@@ -710,12 +871,15 @@ claims:
     tolerance_reason: >-
       The paper says "approximately", and its pinch force was measured to ±0.3 N, so the
       bound is relaxed by 0.3 N.
+    evidence: model_input
     required: true
     ci: true
     calibrated: false
     note: >-
-      The largest squeeze force the simulated actuators reach over all vertex angles. The
-      lower side is not scored, because the maximum pinch force changes with finger pose.
+      The largest squeeze force the simulated actuators reach over all vertex angles. The lower
+      side is not scored, because the maximum pinch force changes with finger pose. Model input
+      (issue 10): a held pinch records the actuator limit the harness commands, so this reads
+      back the 5.5 N input and cannot fail while the limit is set to it.
 
   # ---------------------------------------------------------------- pinch_map
   - id: pinch_map.critical_angle_deg.acrylic.water.static
@@ -731,6 +895,7 @@ claims:
     tolerance_reason: >-
       Half the pinch_map α grid step (1°). The scorer finds α_c where the optimal strategy
       switches on that grid.
+    evidence: model_input
     required: true
     ci: true
     calibrated: false
@@ -747,6 +912,7 @@ claims:
     unit: deg
     tolerance: 0.5
     tolerance_reason: Half the pinch_map α grid step (1°).
+    evidence: model_input
     required: true
     ci: true
     calibrated: false
@@ -763,6 +929,7 @@ claims:
     unit: deg
     tolerance: 0.5
     tolerance_reason: Half the pinch_map α grid step (1°).
+    evidence: model_input
     required: true
     ci: true
     calibrated: false
@@ -779,6 +946,7 @@ claims:
     unit: deg
     tolerance: 0.5
     tolerance_reason: Half the pinch_map α grid step (1°).
+    evidence: model_input
     required: true
     ci: true
     calibrated: false
@@ -795,6 +963,7 @@ claims:
     unit: deg
     tolerance: 0.5
     tolerance_reason: Half the pinch_map α grid step (1°).
+    evidence: model_input
     required: true
     ci: true
     calibrated: false
@@ -811,6 +980,7 @@ claims:
     unit: deg
     tolerance: 0.5
     tolerance_reason: Half the pinch_map α grid step (1°).
+    evidence: model_input
     required: true
     ci: true
     calibrated: false
@@ -826,6 +996,7 @@ claims:
     unit: N
     tolerance: 1.0e-9
     tolerance_reason: Eqs. (7)-(8) give exactly zero there, so only rounding is allowed.
+    evidence: model_input
     required: true
     ci: true
     calibrated: false
@@ -841,6 +1012,7 @@ claims:
     op: '>'
     bound: 0.0
     unit: N
+    evidence: model_input
     required: true
     ci: true
     calibrated: false
@@ -860,6 +1032,7 @@ claims:
     tolerance: 1.0e-6
     tolerance_reason: >-
       F_e = 2 F_s sin α there, independent of μ by eq. (7), so only rounding is allowed.
+    evidence: model_input
     required: true
     ci: true
     calibrated: false
@@ -877,8 +1050,15 @@ claims:
     kind: value
     value: 0.51
     unit: '1'
-    tolerance: 0.03978
-    tolerance_reason: 2 × std; Table I gives 0.51 ± 3.9 % over five trials.
+    tolerance: 0.0255
+    tolerance_reason: >-
+      Engine physics, not Table I's scatter (issue 10): the harness sets this μ and measures it
+      back. The tangential ramp (1 N/s on N = 1 N) moves 1 mN per 1 ms step, and slip is
+      detected at 1 mm/s or 0.2 mm, so an engine with an exact Coulomb cone gives the set μ back
+      within a fraction of a per cent; 5 % of the set μ bounds that with room, and a larger
+      departure is the engine's contact model (soft-contact creep, a linearised cone, a solver
+      stopping short) not honouring the μ it was given.
+    evidence: engine_fidelity
     required: true
     ci: true
     calibrated: false
@@ -892,8 +1072,15 @@ claims:
     kind: value
     value: 0.21
     unit: '1'
-    tolerance: 0.01974
-    tolerance_reason: 2 × std; Table I gives 0.21 ± 4.7 % over five trials.
+    tolerance: 0.0105
+    tolerance_reason: >-
+      Engine physics, not Table I's scatter (issue 10): the harness sets this μ and measures it
+      back. The tangential ramp (1 N/s on N = 1 N) moves 1 mN per 1 ms step, and slip is
+      detected at 1 mm/s or 0.2 mm, so an engine with an exact Coulomb cone gives the set μ back
+      within a fraction of a per cent; 5 % of the set μ bounds that with room, and a larger
+      departure is the engine's contact model (soft-contact creep, a linearised cone, a solver
+      stopping short) not honouring the μ it was given.
+    evidence: engine_fidelity
     required: true
     ci: true
     calibrated: false
@@ -907,8 +1094,15 @@ claims:
     kind: value
     value: 0.85
     unit: '1'
-    tolerance: 0.102
-    tolerance_reason: 2 × std; Table I gives 0.85 ± 6.0 % over five trials.
+    tolerance: 0.0425
+    tolerance_reason: >-
+      Engine physics, not Table I's scatter (issue 10): the harness sets this μ and measures it
+      back. The tangential ramp (1 N/s on N = 1 N) moves 1 mN per 1 ms step, and slip is
+      detected at 1 mm/s or 0.2 mm, so an engine with an exact Coulomb cone gives the set μ back
+      within a fraction of a per cent; 5 % of the set μ bounds that with room, and a larger
+      departure is the engine's contact model (soft-contact creep, a linearised cone, a solver
+      stopping short) not honouring the μ it was given.
+    evidence: engine_fidelity
     required: true
     ci: true
     calibrated: false
@@ -922,8 +1116,15 @@ claims:
     kind: value
     value: 0.56
     unit: '1'
-    tolerance: 0.0672
-    tolerance_reason: 2 × std; Table I gives 0.56 ± 6.0 % over five trials.
+    tolerance: 0.028
+    tolerance_reason: >-
+      Engine physics, not Table I's scatter (issue 10): the harness sets this μ and measures it
+      back. The tangential ramp (1 N/s on N = 1 N) moves 1 mN per 1 ms step, and slip is
+      detected at 1 mm/s or 0.2 mm, so an engine with an exact Coulomb cone gives the set μ back
+      within a fraction of a per cent; 5 % of the set μ bounds that with room, and a larger
+      departure is the engine's contact model (soft-contact creep, a linearised cone, a solver
+      stopping short) not honouring the μ it was given.
+    evidence: engine_fidelity
     required: true
     ci: true
     calibrated: false
@@ -937,8 +1138,15 @@ claims:
     kind: value
     value: 0.34
     unit: '1'
-    tolerance: 0.03944
-    tolerance_reason: 2 × std; Table I gives 0.34 ± 5.8 % over five trials.
+    tolerance: 0.017
+    tolerance_reason: >-
+      Engine physics, not Table I's scatter (issue 10): the harness sets this μ and measures it
+      back. The tangential ramp (1 N/s on N = 1 N) moves 1 mN per 1 ms step, and slip is
+      detected at 1 mm/s or 0.2 mm, so an engine with an exact Coulomb cone gives the set μ back
+      within a fraction of a per cent; 5 % of the set μ bounds that with room, and a larger
+      departure is the engine's contact model (soft-contact creep, a linearised cone, a solver
+      stopping short) not honouring the μ it was given.
+    evidence: engine_fidelity
     required: true
     ci: true
     calibrated: false
@@ -952,8 +1160,15 @@ claims:
     kind: value
     value: 0.20
     unit: '1'
-    tolerance: 0.0236
-    tolerance_reason: 2 × std; Table I gives 0.20 ± 5.9 % over five trials.
+    tolerance: 0.01
+    tolerance_reason: >-
+      Engine physics, not Table I's scatter (issue 10): the harness sets this μ and measures it
+      back. The tangential ramp (1 N/s on N = 1 N) moves 1 mN per 1 ms step, and slip is
+      detected at 1 mm/s or 0.2 mm, so an engine with an exact Coulomb cone gives the set μ back
+      within a fraction of a per cent; 5 % of the set μ bounds that with room, and a larger
+      departure is the engine's contact model (soft-contact creep, a linearised cone, a solver
+      stopping short) not honouring the μ it was given.
+    evidence: engine_fidelity
     required: true
     ci: true
     calibrated: false
@@ -967,8 +1182,15 @@ claims:
     kind: value
     value: 0.76
     unit: '1'
-    tolerance: 0.06536
-    tolerance_reason: 2 × std; Table I gives 0.76 ± 4.3 % over five trials.
+    tolerance: 0.038
+    tolerance_reason: >-
+      Engine physics, not Table I's scatter (issue 10): the harness sets this μ and measures it
+      back. The tangential ramp (1 N/s on N = 1 N) moves 1 mN per 1 ms step, and slip is
+      detected at 1 mm/s or 0.2 mm, so an engine with an exact Coulomb cone gives the set μ back
+      within a fraction of a per cent; 5 % of the set μ bounds that with room, and a larger
+      departure is the engine's contact model (soft-contact creep, a linearised cone, a solver
+      stopping short) not honouring the μ it was given.
+    evidence: engine_fidelity
     required: true
     ci: true
     calibrated: false
@@ -982,8 +1204,15 @@ claims:
     kind: value
     value: 0.58
     unit: '1'
-    tolerance: 0.0174
-    tolerance_reason: 2 × std; Table I gives 0.58 ± 1.5 % over five trials.
+    tolerance: 0.029
+    tolerance_reason: >-
+      Engine physics, not Table I's scatter (issue 10): the harness sets this μ and measures it
+      back. The tangential ramp (1 N/s on N = 1 N) moves 1 mN per 1 ms step, and slip is
+      detected at 1 mm/s or 0.2 mm, so an engine with an exact Coulomb cone gives the set μ back
+      within a fraction of a per cent; 5 % of the set μ bounds that with room, and a larger
+      departure is the engine's contact model (soft-contact creep, a linearised cone, a solver
+      stopping short) not honouring the μ it was given.
+    evidence: engine_fidelity
     required: true
     ci: true
     calibrated: false
@@ -997,8 +1226,15 @@ claims:
     kind: value
     value: 0.40
     unit: '1'
-    tolerance: 0.0648
-    tolerance_reason: 2 × std; Table I gives 0.40 ± 8.1 % over five trials.
+    tolerance: 0.02
+    tolerance_reason: >-
+      Engine physics, not Table I's scatter (issue 10): the harness sets this μ and measures it
+      back. The tangential ramp (1 N/s on N = 1 N) moves 1 mN per 1 ms step, and slip is
+      detected at 1 mm/s or 0.2 mm, so an engine with an exact Coulomb cone gives the set μ back
+      within a fraction of a per cent; 5 % of the set μ bounds that with room, and a larger
+      departure is the engine's contact model (soft-contact creep, a linearised cone, a solver
+      stopping short) not honouring the μ it was given.
+    evidence: engine_fidelity
     required: true
     ci: true
     calibrated: false
@@ -1012,8 +1248,15 @@ claims:
     kind: value
     value: 0.23
     unit: '1'
-    tolerance: 0.01932
-    tolerance_reason: 2 × std; Table I gives 0.23 ± 4.2 % over five trials.
+    tolerance: 0.0115
+    tolerance_reason: >-
+      Engine physics, not Table I's scatter (issue 10): the harness sets this μ and measures it
+      back. The tangential ramp (1 N/s on N = 1 N) moves 1 mN per 1 ms step, and slip is
+      detected at 1 mm/s or 0.2 mm, so an engine with an exact Coulomb cone gives the set μ back
+      within a fraction of a per cent; 5 % of the set μ bounds that with room, and a larger
+      departure is the engine's contact model (soft-contact creep, a linearised cone, a solver
+      stopping short) not honouring the μ it was given.
+    evidence: engine_fidelity
     required: true
     ci: true
     calibrated: false
@@ -1027,8 +1270,15 @@ claims:
     kind: value
     value: 1.16
     unit: '1'
-    tolerance: 0.34568
-    tolerance_reason: 2 × std; Table I gives 1.16 ± 14.9 % over five trials.
+    tolerance: 0.058
+    tolerance_reason: >-
+      Engine physics, not Table I's scatter (issue 10): the harness sets this μ and measures it
+      back. The tangential ramp (1 N/s on N = 1 N) moves 1 mN per 1 ms step, and slip is
+      detected at 1 mm/s or 0.2 mm, so an engine with an exact Coulomb cone gives the set μ back
+      within a fraction of a per cent; 5 % of the set μ bounds that with room, and a larger
+      departure is the engine's contact model (soft-contact creep, a linearised cone, a solver
+      stopping short) not honouring the μ it was given.
+    evidence: engine_fidelity
     required: true
     ci: true
     calibrated: false
@@ -1042,8 +1292,15 @@ claims:
     kind: value
     value: 0.93
     unit: '1'
-    tolerance: 0.37014
-    tolerance_reason: 2 × std; Table I gives 0.93 ± 19.9 % over five trials.
+    tolerance: 0.0465
+    tolerance_reason: >-
+      Engine physics, not Table I's scatter (issue 10): the harness sets this μ and measures it
+      back. The tangential ramp (1 N/s on N = 1 N) moves 1 mN per 1 ms step, and slip is
+      detected at 1 mm/s or 0.2 mm, so an engine with an exact Coulomb cone gives the set μ back
+      within a fraction of a per cent; 5 % of the set μ bounds that with room, and a larger
+      departure is the engine's contact model (soft-contact creep, a linearised cone, a solver
+      stopping short) not honouring the μ it was given.
+    evidence: engine_fidelity
     required: true
     ci: true
     calibrated: false
@@ -1057,10 +1314,12 @@ claims:
     kind: value
     value: 53.0
     unit: '%'
-    tolerance: 47.3
+    tolerance: 16.4
     tolerance_reason: >-
-      2 × std of the ratio μ_suction / μ_water, propagated from the Table I std:
-      1.526 × sqrt(14.9² + 4.3²) %.
+      Engine physics (issue 10): the harness sets Table I's μ_suction / μ_water = 1.5263; an
+      engine honouring each μ within 5 % keeps the ratio within 10.5 % of it, 16.1 percentage
+      points, plus the 0.37 pp between the text's 53 % and Table I's means.
+    evidence: engine_fidelity
     required: true
     ci: true
     calibrated: false
@@ -1075,10 +1334,12 @@ claims:
     kind: value
     value: 60.0
     unit: '%'
-    tolerance: 64.0
+    tolerance: 17.2
     tolerance_reason: >-
-      2 × std of the ratio μ_suction / μ_water, propagated from the Table I std:
-      1.603 × sqrt(19.9² + 1.5²) %.
+      Engine physics (issue 10): the harness sets Table I's μ_suction / μ_water = 1.6034; an
+      engine honouring each μ within 5 % keeps the ratio within 10.5 % of it, 16.9 percentage
+      points, plus the 0.34 pp between the text's 60 % and Table I's means.
+    evidence: engine_fidelity
     required: true
     ci: true
     calibrated: false
@@ -1092,10 +1353,12 @@ claims:
     kind: value
     value: 17.0
     unit: '%'
-    tolerance: 23.4
+    tolerance: 13
     tolerance_reason: >-
-      2 × std of the ratio μ_suction / μ_water, propagated from the Table I std:
-      1.176 × sqrt(8.1² + 5.8²) %.
+      Engine physics (issue 10): the harness sets Table I's μ_suction / μ_water = 1.1765; an
+      engine honouring each μ within 5 % keeps the ratio within 10.5 % of it, 12.4 percentage
+      points, plus the 0.65 pp between the text's 17 % and Table I's means.
+    evidence: engine_fidelity
     required: true
     ci: true
     calibrated: false
@@ -1110,10 +1373,12 @@ claims:
     kind: value
     value: 15.0
     unit: '%'
-    tolerance: 16.7
+    tolerance: 12.1
     tolerance_reason: >-
-      2 × std of the ratio μ_suction / μ_water, propagated from the Table I std:
-      1.15 × sqrt(4.2² + 5.9²) %.
+      Engine physics (issue 10): the harness sets Table I's μ_suction / μ_water = 1.1500; an
+      engine honouring each μ within 5 % keeps the ratio within 10.5 % of it, 12.1 percentage
+      points, plus the 0.00 pp between the text's 15 % and Table I's means.
+    evidence: engine_fidelity
     required: true
     ci: true
     calibrated: false
@@ -1127,6 +1392,11 @@ claims:
     kind: trend
     direction: negative
     unit: '%'
+    tolerance_reason: >-
+      Engine physics (issue 10): the harness sets μ_water / μ_air = 0.667 (-33.3 %); an engine
+      honouring each μ within 5 % keeps the ratio below 0.737, still a decrease, so no
+      tolerance.
+    evidence: engine_fidelity
     required: false
     ci: true
     calibrated: false
@@ -1143,6 +1413,11 @@ claims:
     kind: trend
     direction: negative
     unit: '%'
+    tolerance_reason: >-
+      Engine physics (issue 10): the harness sets μ_water / μ_air = 0.894 (-10.6 %); an engine
+      honouring each μ within 5 % keeps the ratio below 0.988, still a decrease, so no
+      tolerance.
+    evidence: engine_fidelity
     required: false
     ci: true
     calibrated: false
@@ -1159,10 +1434,12 @@ claims:
     kind: value
     value: 0.0
     unit: '%'
-    tolerance: 14.4
+    tolerance: 14.8
     tolerance_reason: >-
-      2 × std of the ratio μ_water / μ_air, propagated from the Table I std:
-      0.952 × sqrt(5.9² + 4.7²) %.
+      Engine physics (issue 10): the harness sets μ_water / μ_air = 0.9524 (-4.76 %); an engine
+      honouring each μ within 5 % keeps the ratio within 10.5 % of it, 10.0 percentage points,
+      so |change| stays below 14.8 %.
+    evidence: engine_fidelity
     required: false
     ci: true
     calibrated: false
@@ -1177,10 +1454,12 @@ claims:
     kind: value
     value: 0.0
     unit: '%'
-    tolerance: 12.8
+    tolerance: 14.5
     tolerance_reason: >-
-      2 × std of the ratio μ_water / μ_air, propagated from the Table I std:
-      1.036 × sqrt(1.5² + 6.0²) %.
+      Engine physics (issue 10): the harness sets μ_water / μ_air = 1.0357 (+3.57 %); an engine
+      honouring each μ within 5 % keeps the ratio within 10.5 % of it, 10.9 percentage points,
+      so |change| stays below 14.5 %.
+    evidence: engine_fidelity
     required: false
     ci: true
     calibrated: false
@@ -1197,8 +1476,10 @@ claims:
     unit: N
     tolerance: 0.1
     tolerance_reason: >-
-      The reading comes from a hand-held force scale, given to two digits. The simulated
-      pull-off adds contact compliance on top of eq. (5)'s blocked force.
+      Engine physics: the harness applies eq. (5)'s blocked force F_max = 1.2 N on a sealed
+      orifice, and no contact model holds in tension, so the pad comes off when the pull passes
+      F_max; 0.1 N covers the pull ramp's overshoot while the gap opens past δ_t.
+    evidence: engine_fidelity
     required: false
     ci: false
     calibrated: false
@@ -1213,6 +1494,7 @@ claims:
     op: '>'
     other_metric: sponge_force_n
     unit: N
+    evidence: model_input
     required: false
     ci: false
     calibrated: false
@@ -1229,6 +1511,7 @@ claims:
     op: '>'
     other_metric: perforated_force_n
     unit: N
+    evidence: model_input
     required: false
     ci: false
     calibrated: false
@@ -1242,6 +1525,7 @@ claims:
     kind: trend
     direction: positive
     unit: N
+    evidence: model_input
     required: false
     ci: false
     calibrated: false
@@ -1255,6 +1539,7 @@ claims:
     kind: trend
     direction: positive
     unit: N
+    evidence: model_input
     required: false
     ci: false
     calibrated: false
