@@ -181,9 +181,9 @@ def _cmd_run(args) -> int:
 
 
 def _cmd_check(args) -> int:
-    from suctionbench.harness.scoring.check import run_check
+    from suctionbench.harness.scoring.check import run_from_args
 
-    return run_check(Path(args.run_dir), as_json=args.json, ci_only=args.ci)
+    return run_from_args(args)
 
 
 def _cmd_reproduce(args) -> int:
@@ -290,10 +290,10 @@ def build_parser() -> argparse.ArgumentParser:
     )
     run.set_defaults(func=_cmd_run)
 
+    from suctionbench.harness.scoring.check_args import add_check_arguments
+
     chk = sub.add_parser("check", help="score a run against the published claims")
-    chk.add_argument("run_dir")
-    chk.add_argument("--json", action="store_true")
-    chk.add_argument("--ci", action="store_true", help="only the claims marked for CI")
+    add_check_arguments(chk)
     chk.set_defaults(func=_cmd_check)
 
     rep = sub.add_parser("reproduce", help="run every paper experiment, score, report")

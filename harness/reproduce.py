@@ -86,11 +86,13 @@ def reproduce(
         "experiments": experiments,
     }
     (out_dir / "run.json").write_text(json.dumps(index, indent=2) + "\n")
-    from suctionbench.harness.scoring.check import run_check
+    from suctionbench.harness.scoring.check import DEFAULT_BASELINES_DIR, run_check
     from suctionbench.harness.scoring.report import write_report
 
-    report = write_report(out_dir)
+    # The report compares with the profile's accepted baseline, so that its known disagreements
+    # come first; the CI profile scores the ci claims, as `check --ci` does.
+    report = write_report(out_dir, baselines_dir=DEFAULT_BASELINES_DIR)
     print(f"all experiments in {time.perf_counter() - start:.0f} s", file=sys.stderr)
-    run_check(out_dir, as_json=False, ci_only=False)
+    run_check(out_dir, as_json=False, ci_only=profile == "ci")
     print(f"report: {report}")
     return 0

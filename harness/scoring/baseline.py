@@ -1,11 +1,20 @@
-"""Baselines: accepting a run's metrics, reading them back, comparing a new run with them.
+"""Baselines: accepting a run's metrics and verdicts, reading them back, comparing a new run.
 
-Baselines (`results/baselines/<profile>.json`, written by `write_baseline`) hold the accepted
-metrics of a run with the engine versions that made them. `compare_baseline` compares each
-metric with them like a benchmark regression: rows ``baseline.<experiment>.<metric>`` that pass
-when ``|new - old| <= max(tolerance_abs, tolerance_rel |old|)``; a baseline made with other
-engine versions gives ``not_run`` rows with a note. Baseline rows are required: a regression
-fails ``check``.
+Baselines (`results/baselines/<profile>.json`, written by `write_baseline`, i.e.
+``suctionbench check RUN --accept``) hold the accepted metrics of a run, the engine versions
+that made them, the verdict of every claim × engine the profile scores (the ``ci`` claims at the
+``ci`` profile, every claim otherwise), and its expected failures: each claim × engine that
+does not pass (fails, or is not run) with its measured value and a one-line reason.
+
+`compare_baseline` compares each metric like a benchmark regression: rows
+``baseline.<experiment>.<metric>`` that pass when ``|new - old| <= max(tolerance_abs,
+tolerance_rel |old|)``. `compare_verdicts` compares the verdicts: a claim × engine whose
+verdict differs from the accepted one gives a failing ``baseline.verdict.<claim>`` row, in
+either direction (a pass that now fails, or an expected failure that now passes, as a strict
+xfail does); one whose verdict is the accepted expected failure is marked known
+(`CheckRow.known`) and does not fail ``check``. An engine whose version differs from the
+baseline's is not compared: one ``baseline.engine_version`` row per engine, which fails under
+``--ci`` (with the re-accept command) and is not run otherwise.
 """
 
 from __future__ import annotations
@@ -13,6 +22,7 @@ from __future__ import annotations
 import json
 import math
 from collections.abc import Mapping
+from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
 
@@ -21,7 +31,7 @@ import pandas as pd
 from suctionbench.harness.paths import BASELINES_DIR
 from suctionbench.harness.scoring.claims import PublishedResults, load_published
 from suctionbench.harness.scoring.metrics import scalar_metrics
-from suctionbench.harness.scoring.rows import CheckReport, CheckRow, _experiment_metrics
+from suctionbench.harness.scoring.rows import CheckReport, CheckRow, score_run
 from suctionbench.harness.scoring.run_data import load_run
 
 __all__ = [
@@ -29,18 +39,33 @@ __all__ = [
     "DEFAULT_BASELINES_DIR",
     "DEFAULT_TOLERANCE_ABS",
     "DEFAULT_TOLERANCE_REL",
+    "MissingReasonError",
+    "accept_command",
     "baseline_path",
     "compare_baseline",
+    "compare_verdicts",
+    "expected_failure_rows",
     "load_baseline",
+    "version_mismatches",
     "write_baseline",
 ]
 
 DEFAULT_BASELINES_DIR = BASELINES_DIR
-BASELINE_SCHEMA_VERSION = 1
+BASELINE_SCHEMA_VERSION = 2
+"""2: with ``verdicts`` and ``expected_failures`` (1 held metrics only)."""
 DEFAULT_TOLERANCE_REL = 0.01
 """Default relative tolerance of a baseline: 1 % of the accepted value."""
 DEFAULT_TOLERANCE_ABS = 1e-9
 """Default absolute floor of a baseline tolerance, for metrics whose accepted value is 0."""
+
+
+class MissingReasonError(ValueError):
+    """Accepting a run whose failures lack a one-line reason; ``str`` is one line."""
+
+
+def accept_command(run_dir: str | Path) -> str:
+    """The command that re-accepts a run as its profile's baseline."""
+    return f"suctionbench check {run_dir} --accept"
 
 
 def baseline_path(baselines_dir: str | Path, profile: str | None) -> Path:
@@ -59,7 +84,9 @@ def _engine_versions(table: pd.DataFrame | None) -> dict[str, str]:
     return out
 
 
-def _encode(value: float) -> float | str:
+def _encode(value: float | None) -> float | str | None:
+    if value is None:
+        return None
     return value if math.isfinite(value) else repr(value)
 
 
@@ -74,21 +101,62 @@ def _decode(value: Any) -> float | None:
     return float(value)
 
 
+def _key(claim: str, engine: str) -> str:
+    return f"{claim}@{engine}"
+
+
+def expected_failure_rows(report: CheckReport) -> list[CheckRow]:
+    """The claim rows a baseline of this report records as expected failures: every row that
+    does not pass (fails, or is not run), each of which then needs a one-line reason."""
+    return [r for r in report.claim_rows() if r.verdict != "pass"]
+
+
+def _previous_reasons(path: Path) -> dict[str, str]:
+    """``claim@engine`` -> reason of the expected failures in an existing baseline file."""
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return {}
+    if not isinstance(data, dict):
+        return {}
+    out: dict[str, str] = {}
+    for entry in data.get("expected_failures", []) or []:
+        if isinstance(entry, dict) and entry.get("reason"):
+            out[_key(str(entry.get("claim")), str(entry.get("engine")))] = str(entry["reason"])
+    return out
+
+
+def _reason(row: CheckRow, given: Mapping[str, str], previous: Mapping[str, str]) -> str:
+    key = _key(row.claim, row.engine)
+    for source in (given.get(key), given.get(row.claim), previous.get(key)):
+        if source and source.strip():
+            return " ".join(source.split())
+    return ""
+
+
 def write_baseline(
     run_dir: str | Path,
     path: str | Path | None = None,
     tolerance_rel: float = DEFAULT_TOLERANCE_REL,
     tolerance_abs: float = DEFAULT_TOLERANCE_ABS,
     published: PublishedResults | None = None,
+    reasons: Mapping[str, str] | None = None,
 ) -> Path:
-    """Accepts a run's numbers as the new baseline of its profile.
+    """Accepts a run's numbers and verdicts as the new baseline of its profile.
+
+    Every claim × engine that does not pass (fails, or is not run) is recorded as an expected
+    failure with its measured value and a one-line reason. The reason comes from ``reasons``
+    (key ``claim@engine``, or ``claim`` for every engine of it), else from the expected
+    failure of the same claim × engine in the file being replaced; a failure without one is
+    refused, so that a disagreement is never accepted without saying why.
 
     Args:
         run_dir: A finished run directory.
         path: Where to write; default ``results/baselines/<profile>.json``.
         tolerance_rel: Allowed relative change of a metric before ``check`` flags it.
         tolerance_abs: Absolute floor of the allowed change (metrics whose value is 0).
-        published: The claims (for the conditions of conditioned metrics).
+        published: The claims (default ``results/published/stuart2019.yaml``).
+        reasons: One-line reasons of the expected failures.
 
     Returns:
         The file written.
@@ -96,6 +164,7 @@ def write_baseline(
     Raises:
         RunDirError: The directory is not a run directory.
         ValueError: A tolerance is negative or not finite.
+        MissingReasonError: A failure has no reason (nothing is written).
     """
     for name, tol in (("tolerance_rel", tolerance_rel), ("tolerance_abs", tolerance_abs)):
         if not (math.isfinite(tol) and tol >= 0.0):
@@ -103,13 +172,41 @@ def write_baseline(
     run = load_run(run_dir)
     published = published or load_published()
     out_path = Path(path) if path is not None else baseline_path(DEFAULT_BASELINES_DIR, run.profile)
-    versions: dict[str, dict[str, str]] = {}
-    metrics: dict[str, dict[str, dict[str, float | str]]] = {}
-    for name, data in run.experiments.items():
-        if data.table is None:
+    ci_only = run.profile == "ci"
+    report = score_run(run, published, ci_only=ci_only)
+    previous = _previous_reasons(out_path) if out_path.is_file() else {}
+    given = dict(reasons or {})
+    failures = []
+    missing = []
+    for row in expected_failure_rows(report):
+        reason = _reason(row, given, previous)
+        if not reason:
+            missing.append(
+                f"{_key(row.claim, row.engine)} ({row.verdict}, measured "
+                f"{_num(row.simulated)}, expected {row.expected})"
+            )
             continue
-        values, _ = _experiment_metrics(data, published)
-        if not values:
+        failures.append(
+            {
+                "claim": row.claim,
+                "engine": row.engine,
+                "evidence": row.evidence,
+                "verdict": row.verdict,
+                "simulated": _encode(row.simulated),
+                "expected": row.expected,
+                "reason": reason,
+            }
+        )
+    if missing:
+        raise MissingReasonError(
+            f"{len(missing)} failure(s) need a one-line reason (--reason CLAIM@ENGINE=TEXT or "
+            f"--reasons FILE): " + "; ".join(missing)
+        )
+    versions: dict[str, dict[str, str]] = {}
+    metrics: dict[str, dict[str, dict[str, float | str | None]]] = {}
+    for name, data in run.experiments.items():
+        values = report.metrics.get(name)
+        if data.table is None or not values:
             continue
         versions[name] = _engine_versions(data.table)
         metrics[name] = {
@@ -120,6 +217,9 @@ def write_baseline(
     for per_engine in versions.values():
         for engine, version in per_engine.items():
             engines.setdefault(engine, version)
+    verdicts: dict[str, dict[str, str]] = {}
+    for row in report.claim_rows():
+        verdicts.setdefault(row.claim, {})[row.engine] = row.verdict
     body = {
         "schema_version": BASELINE_SCHEMA_VERSION,
         "profile": run.profile,
@@ -128,6 +228,9 @@ def write_baseline(
         "tolerance_abs": tolerance_abs,
         "engine_versions": engines,
         "experiment_engine_versions": versions,
+        "claims_scored": "ci" if ci_only else "all",
+        "verdicts": verdicts,
+        "expected_failures": failures,
         "metrics": metrics,
     }
     out_path.parent.mkdir(parents=True, exist_ok=True)
@@ -139,12 +242,24 @@ def load_baseline(path: str | Path) -> dict[str, Any]:
     """Reads a baseline file.
 
     Raises:
-        ValueError: It is not a baseline of this schema version.
+        ValueError: It is not a baseline of this schema version (the message says how to
+            re-accept).
     """
     data = json.loads(Path(path).read_text(encoding="utf-8"))
-    if not isinstance(data, dict) or data.get("schema_version") != BASELINE_SCHEMA_VERSION:
-        raise ValueError(f"{path}: not a suctionbench baseline (schema {BASELINE_SCHEMA_VERSION})")
+    if not isinstance(data, dict) or "schema_version" not in data:
+        raise ValueError(f"{path}: not a suctionbench baseline")
+    if data["schema_version"] != BASELINE_SCHEMA_VERSION:
+        raise ValueError(
+            f"{path}: baseline schema {data['schema_version']!r}, this suctionbench reads "
+            f"{BASELINE_SCHEMA_VERSION}: re-accept with `suctionbench check RUN --accept`"
+        )
     return data
+
+
+def _num(value: float | None) -> str:
+    if value is None:
+        return "-"
+    return f"{value:.4g}" if math.isfinite(value) else str(value)
 
 
 def _baseline_row(
@@ -157,12 +272,15 @@ def _baseline_row(
     verdict: str,
     source: str,
     note: str = "",
+    required: bool = True,
+    claim: str | None = None,
+    expected: str | None = None,
 ) -> CheckRow:
     error = None
     if old is not None and new is not None and math.isfinite(old) and math.isfinite(new):
         error = new - old
     return CheckRow(
-        claim=f"baseline.{experiment}.{metric}",
+        claim=claim or f"baseline.{experiment}.{metric}",
         engine=engine,
         experiment=experiment,
         metric=metric,
@@ -172,15 +290,116 @@ def _baseline_row(
         tolerance=tolerance,
         verdict=verdict,
         calibrated=False,
-        required=True,
+        required=required,
         source=source,
-        expected="= baseline" + (f" ± {tolerance:.3g}" if tolerance is not None else ""),
+        expected=expected
+        if expected is not None
+        else "= baseline" + (f" ± {tolerance:.3g}" if tolerance is not None else ""),
         note=note,
+        evidence="baseline",
     )
 
 
+def version_mismatches(
+    baseline: Mapping[str, Any], report: CheckReport
+) -> dict[tuple[str, str], tuple[str | None, str | None]]:
+    """``(experiment, engine) -> (version then, version now)`` where they differ."""
+    versions_then = baseline.get("experiment_engine_versions", {})
+    out: dict[tuple[str, str], tuple[str | None, str | None]] = {}
+    for experiment, per_engine in baseline.get("metrics", {}).items():
+        data = report.run.experiments.get(experiment)
+        if data is None or data.table is None:
+            continue
+        now = _engine_versions(data.table)
+        then = versions_then.get(experiment, baseline.get("engine_versions", {}))
+        for engine in per_engine:
+            if engine in report.metrics.get(experiment, {}) and then.get(engine) != now.get(engine):
+                out[(experiment, engine)] = (then.get(engine), now.get(engine))
+    return out
+
+
+@dataclass(frozen=True)
+class _Accepted:
+    verdict: str
+    reason: str
+
+
+def _accepted(baseline: Mapping[str, Any]) -> dict[tuple[str, str], _Accepted]:
+    reasons = {
+        (str(e.get("claim")), str(e.get("engine"))): str(e.get("reason", ""))
+        for e in baseline.get("expected_failures", []) or []
+        if isinstance(e, dict)
+    }
+    out: dict[tuple[str, str], _Accepted] = {}
+    for claim, per_engine in (baseline.get("verdicts", {}) or {}).items():
+        for engine, verdict in (per_engine or {}).items():
+            out[(claim, engine)] = _Accepted(str(verdict), reasons.get((claim, engine), ""))
+    return out
+
+
+def compare_verdicts(
+    baseline: Mapping[str, Any],
+    report: CheckReport,
+    source: str | Path = "baseline",
+    skip: Mapping[tuple[str, str], Any] | None = None,
+) -> list[CheckRow]:
+    """Marks the report's expected failures known; rows for every changed verdict.
+
+    Args:
+        baseline: A baseline (`load_baseline`).
+        report: The report whose claim rows are compared (known rows are replaced in it).
+        source: The baseline's name, for the rows.
+        skip: ``(experiment, engine)`` pairs not compared (another engine version).
+
+    Returns:
+        One failing, required ``baseline.verdict.<claim>`` row per claim × engine whose
+        verdict differs from the accepted one.
+    """
+    source = str(source)
+    skip = skip or {}
+    accepted = _accepted(baseline)
+    command = accept_command(report.run.path)
+    rows: list[CheckRow] = []
+    for i, row in enumerate(report.rows):
+        if row.claim.startswith("baseline.") or (row.experiment, row.engine) in skip:
+            continue
+        then = accepted.get((row.claim, row.engine))
+        if then is None:
+            continue
+        if then.verdict == row.verdict:
+            if row.verdict != "pass" and then.reason:
+                report.rows[i] = CheckRow(**{**asdict(row), "known": then.reason})
+            continue
+        if then.verdict != "pass" and row.verdict == "pass":
+            note = (
+                f"an expected failure now passes (was {then.verdict}: {then.reason}); "
+                f"record it with `{command}`"
+            )
+        else:
+            note = f"{then.verdict} in the accepted baseline, {row.verdict} now"
+        rows.append(
+            _baseline_row(
+                row.experiment,
+                row.metric,
+                row.engine,
+                None,
+                row.simulated,
+                None,
+                "fail",
+                source,
+                note,
+                claim=f"baseline.verdict.{row.claim}",
+                expected=f"verdict {then.verdict}",
+            )
+        )
+    return rows
+
+
 def compare_baseline(
-    baseline: Mapping[str, Any], report: CheckReport, source: str | Path = "baseline"
+    baseline: Mapping[str, Any],
+    report: CheckReport,
+    source: str | Path = "baseline",
+    strict: bool = False,
 ) -> list[CheckRow]:
     """Rows comparing the report's metrics with an accepted baseline (module docstring).
 
@@ -188,18 +407,43 @@ def compare_baseline(
         baseline: A baseline (`load_baseline`).
         report: The report whose ``metrics`` and run tables are compared.
         source: The baseline's name, for the rows.
+        strict: ``check --ci``: an engine version that differs from the baseline's fails.
 
     Returns:
         One row per baseline metric of the run's experiments; a metric missing from the run
-        fails; an engine whose version differs gives one ``not_run`` row
-        ``baseline.<experiment>.*``; an experiment the run lacks gives one ``not_run`` row.
+        fails; an engine whose version differs gives one ``baseline.engine_version`` row
+        (``fail`` when strict, else ``not_run`` and not required) and no metric rows; an
+        experiment the run lacks gives one ``not_run`` row.
     """
     source = str(source)
     tol_rel = float(baseline.get("tolerance_rel", DEFAULT_TOLERANCE_REL))
     tol_abs = float(baseline.get("tolerance_abs", DEFAULT_TOLERANCE_ABS))
     accepted = baseline.get("metrics", {})
-    versions_then = baseline.get("experiment_engine_versions", {})
+    mismatches = version_mismatches(baseline, report)
     rows: list[CheckRow] = []
+    per_engine_change: dict[str, set[tuple[str | None, str | None]]] = {}
+    for (_, engine), change in mismatches.items():
+        per_engine_change.setdefault(engine, set()).add(change)
+    command = accept_command(report.run.path)
+    for engine, changes in sorted(per_engine_change.items()):
+        text = ", ".join(f"{engine} {then} -> {now}" for then, now in sorted(changes, key=str))
+        rows.append(
+            _baseline_row(
+                "*",
+                "engine_version",
+                engine,
+                None,
+                None,
+                None,
+                "fail" if strict else "not_run",
+                source,
+                f"baseline made with another version ({text}); nothing compared for {engine}: "
+                f"re-accept with `{command}`",
+                required=strict,
+                claim="baseline.engine_version",
+                expected="same engine version",
+            )
+        )
     for experiment, per_engine in accepted.items():
         data = report.run.experiments.get(experiment)
         if data is None:
@@ -219,8 +463,6 @@ def compare_baseline(
                 )
             )
             continue
-        versions_now = _engine_versions(data.table)
-        then = versions_then.get(experiment, baseline.get("engine_versions", {}))
         new_metrics = report.metrics.get(experiment, {})
         for engine, values in per_engine.items():
             if engine not in new_metrics:
@@ -238,59 +480,52 @@ def compare_baseline(
                     )
                 )
                 continue
-            if then.get(engine) != versions_now.get(engine):
-                rows.append(
-                    _baseline_row(
-                        experiment,
-                        "*",
-                        engine,
-                        None,
-                        None,
-                        None,
-                        "not_run",
-                        source,
-                        f"baseline made with {engine} {then.get(engine)}, this run has "
-                        f"{versions_now.get(engine)}: accept new numbers with write_baseline",
-                    )
-                )
+            if (experiment, engine) in mismatches:
                 continue
             now = scalar_metrics(new_metrics[engine])
             for metric, raw in values.items():
-                old = _decode(raw)
-                new = now.get(metric)
-                if new is None:
-                    rows.append(
-                        _baseline_row(
-                            experiment,
-                            metric,
-                            engine,
-                            old,
-                            None,
-                            None,
-                            "fail",
-                            source,
-                            "metric missing from this run",
-                        )
-                    )
-                    continue
-                if old is None or not math.isfinite(old) or not math.isfinite(new):
-                    same = old is not None and (old == new or (math.isnan(old) and math.isnan(new)))
-                    rows.append(
-                        _baseline_row(
-                            experiment,
-                            metric,
-                            engine,
-                            old,
-                            new,
-                            None,
-                            "pass" if same else "fail",
-                            source,
-                        )
-                    )
-                    continue
-                allowed = max(tol_abs, tol_rel * abs(old))
-                verdict = "pass" if abs(new - old) <= allowed * (1 + 1e-12) else "fail"
                 rows.append(
-                    _baseline_row(experiment, metric, engine, old, new, allowed, verdict, source)
+                    _metric_row(
+                        experiment,
+                        metric,
+                        engine,
+                        _decode(raw),
+                        now.get(metric),
+                        tol_rel,
+                        tol_abs,
+                        source,
+                    )
                 )
     return rows
+
+
+def _metric_row(
+    experiment: str,
+    metric: str,
+    engine: str,
+    old: float | None,
+    new: float | None,
+    tol_rel: float,
+    tol_abs: float,
+    source: str,
+) -> CheckRow:
+    if new is None:
+        return _baseline_row(
+            experiment,
+            metric,
+            engine,
+            old,
+            None,
+            None,
+            "fail",
+            source,
+            "metric missing from this run",
+        )
+    if old is None or not math.isfinite(old) or not math.isfinite(new):
+        same = old is not None and (old == new or (math.isnan(old) and math.isnan(new)))
+        return _baseline_row(
+            experiment, metric, engine, old, new, None, "pass" if same else "fail", source
+        )
+    allowed = max(tol_abs, tol_rel * abs(old))
+    verdict = "pass" if abs(new - old) <= allowed * (1 + 1e-12) else "fail"
+    return _baseline_row(experiment, metric, engine, old, new, allowed, verdict, source)

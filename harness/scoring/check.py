@@ -7,52 +7,58 @@ run directory (`RunDirError`: exit 2, one line).
 
 Each claim gives one row per engine (`CheckRow`, `harness.scoring.rows`): published value,
 simulated value, error (value claims) or signed margin (the other kinds,
-`harness.scoring.claims.evaluate_claim`), tolerance,
-verdict (pass, fail, not_run), whether a model parameter was calibrated on the claim, whether
-it is required. The exit code is 1 when a required row fails, else 0; ``not_run`` does not
-fail (a profile whose sweep cannot resolve a claim says so in the rows).
+`harness.scoring.claims.evaluate_claim`), tolerance, verdict (pass, fail, not_run), its kind of
+evidence, whether a model parameter was calibrated on the claim, whether it is required. The
+rows are shown in three tables, one per kind of evidence (``paper_result``, ``model_input``,
+``engine_fidelity``), and the headline counts the paper results only.
+
+The exit code is 1 when a required row fails *or is not run* (a missing result is no pass:
+the row says why), unless the accepted baseline records that very verdict as an expected
+failure; else 0.
 
 What the metrics need beyond the tables (grid step, mirroring, pump) comes from the
 experiment's ``run.json`` when the run recorded it, else from ``experiments/<name>.yaml`` at
 the run's profile (`resolve_params`).
 
-Baselines (`results/baselines/<profile>.json`, written by `write_baseline`,
-`harness.scoring.baseline`) hold the accepted metrics of a run with the engine versions that
-made them. `check_run` compares each metric with them like a benchmark regression: rows
-``baseline.<experiment>.<metric>`` that pass when
-``|new - old| <= max(tolerance_abs, tolerance_rel |old|)``; a baseline made with other engine
-versions gives ``not_run`` rows with a note. Baseline rows are required: a regression fails
-``check``.
+Baselines (`results/baselines/<profile>.json`, written by ``check RUN --accept``,
+`harness.scoring.baseline`) hold the accepted metrics, engine versions, verdicts and expected
+failures of a run. `check_run` compares each metric like a benchmark regression
+(``baseline.<experiment>.<metric>``), and each verdict: a changed verdict fails, in either
+direction (``baseline.verdict.<claim>``). An engine version that differs from the baseline's
+fails ``--ci`` with one line saying how to re-accept; without ``--ci`` it is not compared
+(``not_run``).
 """
 
 from __future__ import annotations
 
+import argparse
 import json
 import math
 import sys
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import TextIO
+
+import yaml
 
 from suctionbench.harness.scoring.baseline import (
     BASELINE_SCHEMA_VERSION,
     DEFAULT_BASELINES_DIR,
     DEFAULT_TOLERANCE_ABS,
     DEFAULT_TOLERANCE_REL,
+    MissingReasonError,
     _baseline_row,
+    accept_command,
     baseline_path,
     compare_baseline,
+    compare_verdicts,
     load_baseline,
+    version_mismatches,
     write_baseline,
 )
-from suctionbench.harness.scoring.claims import EXPERIMENTS, PublishedResults, load_published
-from suctionbench.harness.scoring.rows import (
-    CheckReport,
-    CheckRow,
-    _experiment_metrics,
-    _with_note,
-    score_claim,
-)
+from suctionbench.harness.scoring.check_args import add_check_arguments
+from suctionbench.harness.scoring.claims import EVIDENCE, PublishedResults, load_published
+from suctionbench.harness.scoring.rows import EVIDENCE_TITLES, CheckReport, CheckRow, score_run
 from suctionbench.harness.scoring.run_data import (
     ExperimentData,
     RunData,
@@ -69,8 +75,10 @@ __all__ = [
     "CheckReport",
     "CheckRow",
     "ExperimentData",
+    "MissingReasonError",
     "RunData",
     "RunDirError",
+    "add_check_arguments",
     "baseline_path",
     "check_run",
     "compare_baseline",
@@ -78,8 +86,11 @@ __all__ = [
     "load_baseline",
     "load_run",
     "main",
+    "parse_reasons",
     "resolve_params",
+    "run_accept",
     "run_check",
+    "run_from_args",
     "write_baseline",
 ]
 
@@ -94,7 +105,8 @@ def check_run(
 
     Args:
         run_dir: A reproduce run or a single-experiment run.
-        ci_only: Score only the claims marked ``ci`` (the coarse CI profile).
+        ci_only: ``--ci``: score only the claims marked ``ci``, and fail on an engine version
+            that differs from the baseline's.
         baselines_dir: Compare with ``<baselines_dir>/<profile>.json`` when it exists; None
             compares with nothing.
         published: The claims; default ``results/published/stuart2019.yaml``.
@@ -107,49 +119,33 @@ def check_run(
     """
     run = load_run(run_dir)
     published = published or load_published()
-    report = CheckReport(run=run, rows=[])
-    for name, data in run.experiments.items():
-        metrics, error = _experiment_metrics(data, published)
-        report.metrics[name] = metrics
-        if error:
-            report.errors[name] = error
-        claims = published.for_experiment(name) if name in EXPERIMENTS else []
-        for claim in claims:
-            if ci_only and not claim.ci:
-                continue
-            engines = data.engines or ["-"]
-            for engine in engines:
-                if data.table is None or error:
-                    row = score_claim(claim, engine, None)
-                    row = _with_note(row, error or "not run")
-                else:
-                    row = score_claim(claim, engine, metrics.get(engine))
-                report.rows.append(row)
-    if baselines_dir is not None:
-        path = baseline_path(baselines_dir, run.profile)
-        if path.is_file():
-            report.baseline = path
-            try:
-                baseline = load_baseline(path)
-            except (OSError, ValueError) as exc:  # json.JSONDecodeError is a ValueError
-                report.notes.append(f"baseline {path} unreadable: {exc}")
-                report.rows.append(
-                    _baseline_row(
-                        "*",
-                        "*",
-                        "-",
-                        None,
-                        None,
-                        None,
-                        "not_run",
-                        str(path),
-                        f"unreadable baseline: {exc}",
-                    )
-                )
-            else:
-                report.rows += compare_baseline(baseline, report, path)
-        else:
-            report.notes.append(f"no baseline {path} for profile {run.profile or 'default'}")
+    report = score_run(run, published, ci_only=ci_only)
+    if baselines_dir is None:
+        return report
+    path = baseline_path(baselines_dir, run.profile)
+    if not path.is_file():
+        report.notes.append(f"no baseline {path} for profile {run.profile or 'default'}")
+        return report
+    report.baseline = path
+    try:
+        baseline = load_baseline(path)
+    except (OSError, ValueError) as exc:  # json.JSONDecodeError is a ValueError
+        report.notes.append(f"baseline {path} unreadable: {exc}")
+        report.rows.append(
+            _baseline_row(
+                "*", "*", "-", None, None, None, "not_run", str(path), f"unreadable baseline: {exc}"
+            )
+        )
+        return report
+    mismatches = version_mismatches(baseline, report)
+    report.rows += compare_verdicts(baseline, report, path, skip=mismatches)
+    report.rows += compare_baseline(baseline, report, path, strict=ci_only)
+    if mismatches and ci_only:
+        changes = sorted({f"{e} {then} -> {now}" for (_, e), (then, now) in mismatches.items()})
+        report.notes.append(
+            f"engine versions differ from {path} ({', '.join(changes)}): re-accept with "
+            f"`{accept_command(run.path)}`, which rewrites the baseline and records the versions"
+        )
     return report
 
 
@@ -164,8 +160,27 @@ def _num(value: float | None) -> str:
     return f"{value:.4g}"
 
 
+_HEADER = ("verdict", "claim", "engine", "simulated", "expected", "error", "flags", "note")
+
+
+def _cells(r: CheckRow) -> tuple[str, ...]:
+    flags = ",".join(f for f, on in (("req", r.required), ("cal", r.calibrated)) if on)
+    status = r.status.upper().replace("NOT_RUN", "NOT RUN")
+    note = f"expected failure: {r.known}" if r.status == "xfail" else r.note
+    if r.status == "xfail" and r.note:
+        note += f" ({r.note})"
+    return (status, r.claim, r.engine, _num(r.simulated), r.expected, _num(r.error), flags, note)
+
+
+def _summary(c: Mapping[str, int]) -> str:
+    text = f"{c['pass']} pass, {c['fail']} fail, {c['not_run']} not run"
+    if c["xfail"]:
+        text += f" ({c['xfail']} expected failures)"
+    return text
+
+
 def format_table(report: CheckReport, all_baseline_rows: bool = False) -> str:
-    """The plain-text claims table and a summary line.
+    """The plain-text claims tables (one per kind of evidence) and the headline.
 
     Args:
         report: The check report.
@@ -175,29 +190,20 @@ def format_table(report: CheckReport, all_baseline_rows: bool = False) -> str:
     Returns:
         The text, ending with a newline.
     """
-    header = ("verdict", "claim", "engine", "simulated", "expected", "error", "flags", "note")
-    lines: list[tuple[str, ...]] = []
-    hidden = 0
-    for r in report.rows:
-        if r.claim.startswith("baseline.") and r.verdict == "pass" and not all_baseline_rows:
-            hidden += 1
-            continue
-        flags = ",".join(f for f, on in (("req", r.required), ("cal", r.calibrated)) if on)
-        lines.append(
-            (
-                r.verdict.upper().replace("NOT_RUN", "NOT RUN"),
-                r.claim,
-                r.engine,
-                _num(r.simulated),
-                r.expected,
-                _num(r.error),
-                flags,
-                r.note,
-            )
-        )
+    sections: list[tuple[str, list[tuple[str, ...]]]] = []
+    for evidence in EVIDENCE:
+        rows = report.claim_rows(evidence)
+        if rows:
+            sections.append((EVIDENCE_TITLES[evidence], [_cells(r) for r in rows]))
+    base = [r for r in report.rows if r.claim.startswith("baseline.")]
+    shown = [r for r in base if all_baseline_rows or r.verdict != "pass"]
+    hidden = len(base) - len(shown)
+    if shown:
+        sections.append(("Baseline", [_cells(r) for r in shown]))
+    every = [line for _, lines in sections for line in lines]
     widths = [
-        max(len(h), *(len(line[i]) for line in lines)) if lines else len(h)
-        for i, h in enumerate(header)
+        max(len(h), *(len(line[i]) for line in every)) if every else len(h)
+        for i, h in enumerate(_HEADER)
     ]
     widths[-1] = 0
 
@@ -206,18 +212,29 @@ def format_table(report: CheckReport, all_baseline_rows: bool = False) -> str:
 
     out = [
         f"suctionbench check {report.run.path} ({report.run.kind} run, profile "
-        f"{report.run.profile or '-'})",
-        fmt(header),
-        fmt(["-" * w for w in widths[:-1]] + [""]),
+        f"{report.run.profile or '-'})"
     ]
-    out += [fmt(line) for line in lines]
-    c = report.counts()
+    for title, lines in sections:
+        out += ["", title, fmt(_HEADER), fmt(["-" * w for w in widths[:-1]] + [""])]
+        out += [fmt(line) for line in lines]
+    out.append("")
     if hidden:
         out.append(f"({hidden} baseline rows passed, not shown)")
     out += report.notes
+    for r in report.blocking():
+        why = r.note or f"measured {_num(r.simulated)}, expected {r.expected}"
+        out.append(f"required {r.claim} ({r.engine}) {r.verdict.replace('_', ' ')}: {why}")
+    paper = report.counts("paper_result")
+    rest = "; ".join(
+        f"{evidence.replace('_', ' ')}: {_summary(report.counts(evidence))}"
+        for evidence in EVIDENCE[1:]
+        if report.claim_rows(evidence)
+    )
+    out.append(f"paper results: {_summary(paper)}" + (f" | {rest}" if rest else ""))
+    c = report.counts()
     out.append(
-        f"{len(report.rows)} rows: {c['pass']} pass, {c['fail']} fail "
-        f"({c['required_fail']} required), {c['not_run']} not run -> "
+        f"{len(report.rows)} rows: {c['pass']} pass, {c['fail']} fail, {c['not_run']} not run, "
+        f"{c['xfail']} expected failures; {c['required_fail']} required rows failing -> "
         f"{'FAIL' if report.exit_code else 'OK'}"
     )
     return "\n".join(out) + "\n"
@@ -231,19 +248,20 @@ def run_check(
     stdout: TextIO | None = None,
     stderr: TextIO | None = None,
 ) -> int:
-    """What ``suctionbench check RUN_DIR [--json]`` does; returns the exit code.
+    """What ``suctionbench check RUN_DIR [--json] [--ci]`` does; returns the exit code.
 
     Args:
         run_dir: The run directory.
         as_json: Print exactly ``{"claims": [...]}`` (`CheckRow` fields) instead of a table.
-        ci_only: Score only the ``ci`` claims.
+        ci_only: ``--ci``: score only the ``ci`` claims; another engine version fails.
         baselines_dir: Where ``<profile>.json`` baselines are; None: no baseline check.
         stdout: Where the output goes (default ``sys.stdout``).
         stderr: Where the one-line error goes (default ``sys.stderr``).
 
     Returns:
-        0 when every required claim passes, 1 when one fails, 2 for a bad run directory
-        (one line ``suctionbench: error: ...`` on stderr).
+        0 when every required claim passes (or is an expected failure), 1 when one fails or
+        is not run, 2 for a bad run directory (one line ``suctionbench: error: ...`` on
+        stderr).
     """
     stdout = stdout or sys.stdout
     stderr = stderr or sys.stderr
@@ -259,36 +277,75 @@ def run_check(
     return report.exit_code
 
 
-def main(argv: Sequence[str] | None = None) -> int:
-    """``python -m suctionbench.harness.scoring.check RUN_DIR [--json] [--ci-only] [--no-baseline]
-    [--accept]``.
+def parse_reasons(items: Sequence[str], files: Sequence[str | Path] = ()) -> dict[str, str]:
+    """``CLAIM[@ENGINE]=TEXT`` items and YAML files (``CLAIM[@ENGINE]: TEXT``) to a mapping.
 
-    ``--accept`` writes the run's numbers as the baseline of its profile
-    (``results/baselines/<profile>.json``, or ``--baseline-file``) instead of checking.
+    Raises:
+        ValueError: An item has no ``=``, or a file is not a mapping of strings.
     """
-    import argparse
+    out: dict[str, str] = {}
+    for file in files:
+        data = yaml.safe_load(Path(file).read_text(encoding="utf-8"))
+        if not isinstance(data, dict) or not all(
+            isinstance(k, str) and isinstance(v, str) for k, v in data.items()
+        ):
+            raise ValueError(f"{file}: reasons must be a mapping CLAIM[@ENGINE]: TEXT")
+        out.update({k.strip(): v for k, v in data.items()})
+    for item in items:
+        key, sep, text = item.partition("=")
+        if not sep or not key.strip() or not text.strip():
+            raise ValueError(f"--reason {item!r}: expected CLAIM[@ENGINE]=TEXT")
+        out[key.strip()] = text
+    return out
 
+
+def run_accept(
+    run_dir: str | Path,
+    baseline_file: str | Path | None = None,
+    tolerance_rel: float = DEFAULT_TOLERANCE_REL,
+    reasons: Mapping[str, str] | None = None,
+    stdout: TextIO | None = None,
+    stderr: TextIO | None = None,
+) -> int:
+    """What ``suctionbench check RUN_DIR --accept`` does; returns the exit code (0 or 2)."""
+    stdout = stdout or sys.stdout
+    stderr = stderr or sys.stderr
+    try:
+        path = write_baseline(run_dir, baseline_file, tolerance_rel, reasons=reasons)
+    except (RunDirError, ValueError) as exc:  # MissingReasonError is a ValueError
+        print(f"suctionbench: error: {exc}", file=stderr)
+        return 2
+    data = load_baseline(path)
+    versions = ", ".join(f"{e} {v}" for e, v in sorted(data["engine_versions"].items()))
+    print(
+        f"wrote {path}: {len(data['expected_failures'])} expected failures, "
+        f"versions {versions or '-'}",
+        file=stdout,
+    )
+    return 0
+
+
+def run_from_args(args: argparse.Namespace) -> int:
+    """Runs ``check`` (or ``check --accept``) from parsed `add_check_arguments` options."""
+    if args.accept:
+        try:
+            reasons = parse_reasons(args.reason, args.reasons)
+        except (OSError, ValueError, yaml.YAMLError) as exc:
+            print(f"suctionbench: error: {str(exc).splitlines()[0]}", file=sys.stderr)
+            return 2
+        tolerance = DEFAULT_TOLERANCE_REL if args.tolerance_rel is None else args.tolerance_rel
+        return run_accept(args.run_dir, args.baseline_file, tolerance, reasons)
+    baselines = None if args.no_baseline else DEFAULT_BASELINES_DIR
+    return run_check(args.run_dir, args.json, args.ci, baselines)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """``python -m suctionbench.harness.scoring.check RUN_DIR`` with ``check``'s options."""
     parser = argparse.ArgumentParser(
         prog="python -m suctionbench.harness.scoring.check", description=__doc__.split("\n")[0]
     )
-    parser.add_argument("run_dir")
-    parser.add_argument("--json", action="store_true", help='print {"claims": [...]}')
-    parser.add_argument("--ci-only", action="store_true", help="score only the ci claims")
-    parser.add_argument("--no-baseline", action="store_true", help="skip the baseline check")
-    parser.add_argument("--accept", action="store_true", help="write the run as the baseline")
-    parser.add_argument("--baseline-file", default=None, help="baseline to write (--accept)")
-    parser.add_argument("--tolerance-rel", type=float, default=DEFAULT_TOLERANCE_REL)
-    args = parser.parse_args(argv)
-    if args.accept:
-        try:
-            path = write_baseline(args.run_dir, args.baseline_file, args.tolerance_rel)
-        except (RunDirError, ValueError) as exc:
-            print(f"suctionbench: error: {exc}", file=sys.stderr)
-            return 2
-        print(f"wrote {path}")
-        return 0
-    baselines = None if args.no_baseline else DEFAULT_BASELINES_DIR
-    return run_check(args.run_dir, args.json, args.ci_only, baselines)
+    add_check_arguments(parser)
+    return run_from_args(parser.parse_args(argv))
 
 
 if __name__ == "__main__":

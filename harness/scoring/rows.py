@@ -1,8 +1,10 @@
 """Scoring rows: one claim for one engine (`CheckRow`), and the report that holds them.
 
 `score_claim` turns an engine's metrics into a row (error for value claims, signed margin for
-the other kinds, `harness.scoring.claims.evaluate_claim`); `CheckReport` collects the rows of
-a run with its metrics, and gives the ``check`` exit code (1 when a required row fails).
+the other kinds, `harness.scoring.claims.evaluate_claim`); `score_run` scores every claim of a
+run; `CheckReport` collects the rows of a run with its metrics, and gives the ``check`` exit
+code: 1 when a required row fails or is not run, unless the accepted baseline records that
+very verdict as an expected failure (`CheckRow.known`).
 """
 
 from __future__ import annotations
@@ -13,7 +15,12 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Any
 
-from suctionbench.harness.scoring.claims import Claim, PublishedResults, evaluate_claim
+from suctionbench.harness.scoring.claims import (
+    EXPERIMENTS,
+    Claim,
+    PublishedResults,
+    evaluate_claim,
+)
 from suctionbench.harness.scoring.metrics import (
     claim_conditions,
     experiment_metrics,
@@ -22,7 +29,14 @@ from suctionbench.harness.scoring.metrics import (
 )
 from suctionbench.harness.scoring.run_data import ExperimentData, RunData
 
-__all__ = ["CheckReport", "CheckRow", "score_claim"]
+__all__ = ["EVIDENCE_TITLES", "CheckReport", "CheckRow", "score_claim", "score_run"]
+
+EVIDENCE_TITLES: dict[str, str] = {
+    "paper_result": "Paper results (what the paper found, reproduced by simulation)",
+    "model_input": "Model inputs (numbers the harness takes from the paper)",
+    "engine_fidelity": "Engine fidelity (an engine honouring an input the harness sets)",
+}
+"""The heading of each kind of evidence's table, in `EVIDENCE` order."""
 
 
 @dataclass(frozen=True)
@@ -46,6 +60,10 @@ class CheckRow:
         source: Where in the paper (a baseline row: the baseline file).
         expected: The claim in words, e.g. ``34 ± 20``, ``<= 10``, ``> other_metric``.
         note: Why not run, or what else to know.
+        evidence: ``paper_result``, ``model_input`` or ``engine_fidelity`` (a baseline row:
+            ``baseline``).
+        known: The reason the accepted baseline gives when it records this very verdict as an
+            expected failure; "" otherwise. A known failure does not fail ``check``.
     """
 
     claim: str
@@ -62,6 +80,18 @@ class CheckRow:
     source: str
     expected: str = ""
     note: str = ""
+    evidence: str = ""
+    known: str = ""
+
+    @property
+    def status(self) -> str:
+        """``verdict``, or ``xfail`` for a failed or not-run row the baseline expects."""
+        return "xfail" if self.known and self.verdict != "pass" else self.verdict
+
+    @property
+    def blocks(self) -> bool:
+        """Whether this row makes ``check`` fail: required, failed or not run, not expected."""
+        return self.required and self.verdict in ("fail", "not_run") and not self.known
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready dict; non-finite numbers become None (the note says so)."""
@@ -98,16 +128,37 @@ class CheckReport:
 
     @property
     def exit_code(self) -> int:
-        """1 when a required row fails, else 0."""
-        return 1 if any(r.required and r.verdict == "fail" for r in self.rows) else 0
+        """1 when a required row fails or is not run and is no expected failure, else 0."""
+        return 1 if any(r.blocks for r in self.rows) else 0
 
-    def counts(self) -> dict[str, int]:
-        """Number of rows per verdict, plus ``required_fail``."""
-        out = {"pass": 0, "fail": 0, "not_run": 0, "required_fail": 0}
+    def blocking(self) -> list[CheckRow]:
+        """The rows that make ``check`` fail (`CheckRow.blocks`)."""
+        return [r for r in self.rows if r.blocks]
+
+    def counts(self, evidence: str | None = None) -> dict[str, int]:
+        """Number of rows per verdict, of one kind of evidence or of all rows.
+
+        Returns:
+            ``pass``, ``fail``, ``not_run``; ``xfail`` (failed or not-run rows the baseline
+            expects, counted in ``fail`` / ``not_run`` as well) and ``required_fail`` (rows
+            that make ``check`` fail).
+        """
+        out = {"pass": 0, "fail": 0, "not_run": 0, "xfail": 0, "required_fail": 0}
         for r in self.rows:
+            if evidence is not None and r.evidence != evidence:
+                continue
             out[r.verdict] += 1
-            out["required_fail"] += int(r.required and r.verdict == "fail")
+            out["xfail"] += int(r.status == "xfail")
+            out["required_fail"] += int(r.blocks)
         return out
+
+    def claim_rows(self, evidence: str | None = None) -> list[CheckRow]:
+        """The claim rows (no baseline rows), of one kind of evidence or all."""
+        return [
+            r
+            for r in self.rows
+            if not r.claim.startswith("baseline.") and (evidence is None or r.evidence == evidence)
+        ]
 
     def to_json(self) -> dict[str, Any]:
         """``{"claims": [row, ...]}``, the documented ``--json`` output."""
@@ -187,6 +238,7 @@ def score_claim(claim: Claim, engine: str, metrics: Mapping[str, Any] | None) ->
         source=claim.source,
         expected=_expected(claim),
         note=note,
+        evidence=claim.evidence,
     )
 
 
@@ -209,3 +261,34 @@ def _experiment_metrics(
 
 def _with_note(row: CheckRow, note: str) -> CheckRow:
     return CheckRow(**{**asdict(row), "note": note})
+
+
+def score_run(run: RunData, published: PublishedResults, ci_only: bool = False) -> CheckReport:
+    """Scores every claim of a loaded run's experiments for every engine; no baseline.
+
+    Args:
+        run: The loaded run (`harness.scoring.run_data.load_run`).
+        published: The claims.
+        ci_only: Score only the claims marked ``ci``.
+
+    Returns:
+        The report: one row per claim and engine (an experiment without trials, or whose
+        metrics cannot be computed, gives ``not_run`` rows with the reason).
+    """
+    report = CheckReport(run=run, rows=[])
+    for name, data in run.experiments.items():
+        metrics, error = _experiment_metrics(data, published)
+        report.metrics[name] = metrics
+        if error:
+            report.errors[name] = error
+        claims = published.for_experiment(name) if name in EXPERIMENTS else []
+        for claim in claims:
+            if ci_only and not claim.ci:
+                continue
+            for engine in data.engines or ["-"]:
+                if data.table is None or error:
+                    row = _with_note(score_claim(claim, engine, None), error or "not run")
+                else:
+                    row = score_claim(claim, engine, metrics.get(engine))
+                report.rows.append(row)
+    return report

@@ -3,13 +3,11 @@
 from __future__ import annotations
 
 import io
-import itertools
 import json
 import math
-from pathlib import Path
 
-import pandas as pd
 import pytest
+from check_runs import NO_SPEED, PARAMS, pvc_table, rows_of, two_engine_table, write_single
 
 from suctionbench.harness.scoring.check import (
     RunDirError,
@@ -19,72 +17,6 @@ from suctionbench.harness.scoring.check import (
     write_baseline,
 )
 from suctionbench.harness.scoring.claims import load_published
-
-STEP = 0.01
-PARAMS = {"grid_step_m": STEP, "mirror_x": True, "engines": ["mujoco", "dart"]}
-
-
-def pvc_table(engine="mujoco", suction_rows=4, version="1.0", n=6, no_hydro_rows=3):
-    """A pvc_tube_grid table: no_hydro 2 x 3 block, drag 3 x 3, drag+suction 3 x `suction_rows`.
-
-    Mirrored areas: 9, 15 and 5 x suction_rows cells; gain 100 (5 r - 15) / 15 %. The far
-    corner cell is a miss; the hand closes empty (missed, pushed away) in 1.0 s.
-    """
-    blocks = {"no_hydro": (2, no_hydro_rows), "drag": (3, 3), "drag_suction": (3, suction_rows)}
-    rows = []
-    for condition, (nx, ny) in blocks.items():
-        for i, j in itertools.product(range(n), range(n)):
-            ok = i < nx and j < ny
-            outcome = "power_grasp" if ok else "pushed_away"
-            if (i, j) == (n - 1, n - 1):
-                outcome = "missed"
-            rows.append(
-                {
-                    "engine": engine,
-                    "condition": condition,
-                    "x_m": round(i * STEP, 9),
-                    "y_m": round(j * STEP, 9),
-                    "object_mass_kg": 0.11,
-                    "tilt_deg": 0.0,
-                    "pump_scale": 1.0,
-                    "success": ok,
-                    "outcome": outcome,
-                    "closing_time_s": 0.7 if ok else 1.0,
-                    "peak_drag_n": 0.01,
-                    "engine_version": version,
-                    "solver_settings_json": json.dumps({"solver": "x"}),
-                    "trial_key": f"{engine}{condition}{i}{j}",
-                    "trial_order": len(rows),
-                }
-            )
-    return pd.DataFrame(rows)
-
-
-def write_single(run_dir: Path, table: pd.DataFrame, params=PARAMS, experiment="pvc_tube_grid"):
-    run_dir.mkdir(parents=True, exist_ok=True)
-    table.to_parquet(run_dir / "trials.parquet")
-    info = {
-        "schema_version": 1,
-        "experiment": experiment,
-        "experiment_hash": "h0",
-        "params": params,
-    }
-    (run_dir / "run.json").write_text(json.dumps(info))
-    return run_dir
-
-
-def two_engine_table(suction_rows=4, dart_version="1.0", no_hydro_rows=3):
-    return pd.concat(
-        [
-            pvc_table("mujoco", suction_rows, no_hydro_rows=no_hydro_rows),
-            pvc_table("dart", suction_rows, dart_version, no_hydro_rows=no_hydro_rows),
-        ],
-        ignore_index=True,
-    )
-
-
-def rows_of(report, claim_id):
-    return {r.engine: r for r in report.rows if r.claim == claim_id}
 
 
 def test_all_required_claims_pass_exit_0(tmp_path):
@@ -127,7 +59,13 @@ def test_missing_engine_and_missing_metric_are_not_run(tmp_path):
     assert "no trials" in gain["pybullet"].note
     speed = rows_of(report, "pvc_tube_grid.max_fingertip_speed_ms")["mujoco"]
     assert speed.verdict == "not_run" and speed.simulated is None
-    assert report.exit_code == 0  # not_run is not a failure
+    # A missing result is no pass (issue 10): the required rows of the engine without trials
+    # fail `check`; the not-required fingertip speed does not.
+    assert report.exit_code == 1
+    blocking = {(r.claim, r.engine) for r in report.blocking()}
+    assert ("pvc_tube_grid.suction_gain_pct", "pybullet") in blocking
+    assert all(engine == "pybullet" for _, engine in blocking)
+    assert ("pvc_tube_grid.max_fingertip_speed_ms", "mujoco") not in blocking
 
 
 def test_ci_only_scores_only_ci_claims(tmp_path):
@@ -219,13 +157,14 @@ def test_reproduce_run_scores_every_experiment_and_marks_the_missing(tmp_path):
     assert by_experiment["friction_table"] == {"not_run"}  # not listed at all
     assert "pulloff" not in by_experiment  # optional experiment, not run
     assert report.run.experiments["friction_table"].note == "not run"
-    assert report.exit_code == 0
+    assert report.exit_code == 1  # required claims not run fail (issue 10)
+    assert all(r.experiment != "pvc_tube_grid" for r in report.blocking())
 
 
 def test_baseline_regression_is_flagged(tmp_path):
     run = write_single(tmp_path / "run", two_engine_table(suction_rows=4))
     baselines = tmp_path / "baselines"
-    path = write_baseline(run, baselines / "default.json", tolerance_rel=0.01)
+    path = write_baseline(run, baselines / "default.json", tolerance_rel=0.01, reasons=NO_SPEED)
     stored = json.loads(path.read_text())
     assert stored["engine_versions"] == {"dart": "1.0", "mujoco": "1.0"}
     assert stored["tolerance_rel"] == 0.01
@@ -259,7 +198,7 @@ def test_baseline_regression_is_flagged(tmp_path):
 def test_baseline_of_other_engine_versions_is_not_run(tmp_path):
     run = write_single(tmp_path / "run", two_engine_table())
     baselines = tmp_path / "baselines"
-    write_baseline(run, baselines / "default.json")
+    write_baseline(run, baselines / "default.json", reasons=NO_SPEED)
     upgraded = write_single(tmp_path / "up", two_engine_table(dart_version="2.0", no_hydro_rows=4))
     report = check_run(upgraded, baselines_dir=baselines)
     dart = [r for r in report.rows if r.claim.startswith("baseline.") and r.engine == "dart"]
@@ -275,4 +214,9 @@ def test_unscorable_experiment_is_not_run_with_the_reason(tmp_path):
     report = check_run(run)
     gain = rows_of(report, "pvc_tube_grid.suction_gain_pct")["mujoco"]
     assert gain.verdict == "not_run" and "grid step" in gain.note
-    assert report.exit_code == 0
+    assert report.exit_code == 1  # a required claim not run fails, with its reason
+    out = io.StringIO()
+    assert run_check(run, stdout=out, baselines_dir=None) == 1
+    assert "required pvc_tube_grid.suction_gain_pct (mujoco) not run: cannot score" in (
+        out.getvalue()
+    )

@@ -1,8 +1,9 @@
 """The sections of ``report.md``: tables and sentences, from the check report and the run.
 
-Experiments run, calibrated vs held-out claims, the claims table, the figure list, Table I,
-where the engines disagree and why (IoU of their regions, spread of each metric, the solver
-settings they used), and the baseline comparison.
+Experiments run, the figure list, Table I, where the engines disagree and why (IoU of their
+regions, spread of each metric, the solver settings they used), and the baseline comparison.
+The verdict sections (headline, known disagreements, claims by evidence, calibration) are in
+`harness.scoring.report.verdicts`.
 """
 
 from __future__ import annotations
@@ -12,7 +13,6 @@ import math
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-from suctionbench.harness.scoring.claims import PublishedResults
 from suctionbench.harness.scoring.metrics import disagreement
 from suctionbench.harness.scoring.report.common import FIGURES, FIGURES_DIR, _fmt, _table1_rows
 from suctionbench.harness.scoring.rows import CheckReport
@@ -26,78 +26,6 @@ def _md_table(header: Sequence[str], rows: Sequence[Sequence[str]]) -> list[str]
     out = ["| " + " | ".join(header) + " |", "|" + "|".join("---" for _ in header) + "|"]
     out += ["| " + " | ".join(clean(c) for c in row) + " |" for row in rows]
     return out
-
-
-def _claims_section(report: CheckReport) -> list[str]:
-    rows = [r for r in report.rows if not r.claim.startswith("baseline.")]
-    out = ["## Claims", ""]
-    if not rows:
-        return out + ["No claims were scored.", ""]
-    c = {"pass": 0, "fail": 0, "not_run": 0}
-    for r in rows:
-        c[r.verdict] += 1
-    out.append(
-        f"{len(rows)} claim × engine rows: {c['pass']} pass, {c['fail']} fail, "
-        f"{c['not_run']} not run. Exit code of `suctionbench check`: {report.exit_code}."
-    )
-    out.append("")
-    out += _md_table(
-        (
-            "claim",
-            "engine",
-            "source",
-            "expected",
-            "simulated",
-            "error / margin",
-            "verdict",
-            "required",
-            "calibrated",
-            "note",
-        ),
-        [
-            (
-                r.claim,
-                r.engine,
-                r.source,
-                r.expected,
-                _fmt(r.simulated),
-                _fmt(r.error),
-                r.verdict,
-                "yes" if r.required else "no",
-                "yes" if r.calibrated else "no",
-                r.note,
-            )
-            for r in rows
-        ],
-    )
-    return out + [""]
-
-
-def _calibration_section(report: CheckReport, published: PublishedResults) -> list[str]:
-    cal = [c for c in published.claims if c.calibrated]
-    held = [c for c in published.claims if not c.calibrated]
-    out = ["## Calibrated and held-out claims", ""]
-    if cal:
-        ids = ", ".join(f"`{c.id}`" for c in cal)
-        out.append(
-            f"Calibration targets (a model parameter was fitted on them, so agreement "
-            f"there is by construction, not validation): {ids}."
-        )
-        for c in cal:
-            if c.note:
-                out.append(f"- `{c.id}`: {c.note}")
-    else:
-        out.append("No claim was used to calibrate the model.")
-    rows = [r for r in report.rows if not r.claim.startswith("baseline.") and not r.calibrated]
-    c = {"pass": 0, "fail": 0, "not_run": 0}
-    for r in rows:
-        c[r.verdict] += 1
-    out.append("")
-    out.append(
-        f"The other {len(held)} claims are held-out validation. Over this run's "
-        f"held-out rows: {c['pass']} pass, {c['fail']} fail, {c['not_run']} not run."
-    )
-    return out + [""]
 
 
 def _runs_section(run: RunData, report: CheckReport) -> list[str]:

@@ -17,11 +17,13 @@
   μ against each engine's measured squeeze at ejection (Sec. V-B, Fig. 15);
 - ``figures/table1_friction.png``: each engine's measured μ beside Table I (Sec. V-A);
 
-and ``report.md`` with the claims table, which claims were calibration and which held-out
-validation, Table I, where the engines disagree and why (IoU of their regions, spread of each
-metric, the solver settings they used), and a line per experiment that was not run. Every
-figure is always written: one whose data is missing says "not run" on it. Matplotlib draws
-with the Agg canvas directly (no pyplot, no global backend switch).
+and ``report.md`` with the headline (paper results only), the known disagreements first (the
+accepted baseline's expected failures, each with its number and reason, and any paper result
+an engine fails), one claims table per kind of evidence, which claims were calibration and
+which held-out validation, Table I, where the engines disagree and why (IoU of their regions,
+spread of each metric, the solver settings they used), and a line per experiment that was not
+run. Every figure is always written: one whose data is missing says "not run" on it.
+Matplotlib draws with the Agg canvas directly (no pyplot, no global backend switch).
 """
 
 from __future__ import annotations
@@ -34,15 +36,19 @@ from suctionbench.harness.scoring.report.common import FIGURES_DIR, REPORT_FILE
 from suctionbench.harness.scoring.report.figures import _draw_all
 from suctionbench.harness.scoring.report.text import (
     _baseline_section,
-    _calibration_section,
-    _claims_section,
     _disagreement_section,
     _figures_section,
     _runs_section,
     _table1_section,
 )
+from suctionbench.harness.scoring.report.verdicts import (
+    _calibration_section,
+    _claims_section,
+    _headline_section,
+    _known_section,
+)
 from suctionbench.harness.scoring.rows import CheckReport
-from suctionbench.harness.scoring.run_data import RunData
+from suctionbench.harness.scoring.run_data import RunData, load_run
 
 __all__ = ["write_report"]
 
@@ -52,6 +58,7 @@ def write_report(
     published: PublishedResults | None = None,
     baselines_dir: str | Path | None = None,
     report: CheckReport | None = None,
+    ci_only: bool | None = None,
 ) -> Path:
     """Writes ``report.md`` and ``figures/*.png`` into the run directory (module docstring).
 
@@ -61,6 +68,8 @@ def write_report(
         baselines_dir: Also compare with the baseline of the run's profile there.
         report: A `harness.scoring.check.CheckReport` already computed for this run (saves a
         rescore).
+        ci_only: Score only the ``ci`` claims, as ``check --ci`` does; None: when the run's
+            profile is ``ci``.
 
     Returns:
         The path of ``report.md``.
@@ -70,7 +79,11 @@ def write_report(
     """
     published = published or load_published()
     if report is None:
-        report = check_run(run_dir, baselines_dir=baselines_dir, published=published)
+        if ci_only is None:
+            ci_only = load_run(run_dir).profile == "ci"
+        report = check_run(
+            run_dir, ci_only=ci_only, baselines_dir=baselines_dir, published=published
+        )
     run = report.run
     notes = _draw_all(run, report, run.path / FIGURES_DIR)
     versions = _versions(run)
@@ -86,6 +99,8 @@ def write_report(
     for engine, version in sorted(versions.items()):
         lines.append(f"- {engine}: {version}")
     lines.append("")
+    lines += _headline_section(report)
+    lines += _known_section(report, published)
     lines += _runs_section(run, report)
     lines += _calibration_section(report, published)
     lines += _claims_section(report)

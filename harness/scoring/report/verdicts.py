@@ -1,0 +1,181 @@
+"""The verdict sections of ``report.md``: headline, known disagreements, claims by evidence.
+
+The headline counts the ``paper_result`` rows only: model inputs and engine fidelity are checks
+of the harness and of the engines, not reproductions of the paper. The known disagreements come
+first: every expected failure of the accepted baseline (its measured value and one-line reason)
+and every paper result an engine fails or does not run, each in one sentence with its number.
+Then one claims table per kind of evidence, and which claims were calibration.
+"""
+
+from __future__ import annotations
+
+from suctionbench.harness.scoring.claims import EVIDENCE, PublishedResults
+from suctionbench.harness.scoring.report.common import _fmt
+from suctionbench.harness.scoring.report.text import _md_table
+from suctionbench.harness.scoring.rows import EVIDENCE_TITLES, CheckReport, CheckRow
+
+
+def _count_text(c: dict[str, int]) -> str:
+    text = f"{c['pass']} pass, {c['fail']} fail, {c['not_run']} not run"
+    return text + (f" ({c['xfail']} of them expected failures)" if c["xfail"] else "")
+
+
+def _headline_section(report: CheckReport) -> list[str]:
+    paper = report.counts("paper_result")
+    total = len(report.claim_rows("paper_result"))
+    out = [
+        f"**Headline: {paper['pass']} of {total} paper-result claim × engine rows pass** "
+        f"({paper['fail']} fail, {paper['not_run']} not run; {paper['xfail']} of those are "
+        f"expected failures of the accepted baseline). Exit code of `suctionbench check`: "
+        f"{report.exit_code}.",
+        "",
+        "Only paper results count here: what the paper found and the harness reproduces by "
+        "simulation. Model inputs (numbers the harness takes from the paper) and engine "
+        "fidelity (an engine honouring an input the harness sets) are checks of the harness "
+        "and of the engines, counted apart: "
+        + "; ".join(
+            f"{e.replace('_', ' ')} {_count_text(report.counts(e))}"
+            for e in EVIDENCE[1:]
+            if report.claim_rows(e)
+        )
+        + ".",
+        "",
+    ]
+    return out
+
+
+def _unit(published: PublishedResults, claim_id: str) -> str:
+    try:
+        unit = published.by_id(claim_id).unit
+    except KeyError:
+        return ""
+    return "" if unit in (None, "1") else f" {unit}"
+
+
+def _sentence(r: CheckRow, published: PublishedResults) -> str:
+    what = r.verdict.replace("_", " ")
+    if r.verdict == "not_run":
+        measured = f"is not run ({r.note or 'no value'})"
+    else:
+        measured = f"{what}s: measured {_fmt(r.simulated)}{_unit(published, r.claim)}"
+    expected = r.expected
+    try:
+        kind = published.by_id(r.claim).kind
+    except KeyError:
+        kind = ""
+    if kind == "ordering" and r.published is not None:
+        expected += f" = {_fmt(r.published)}{_unit(published, r.claim)}"
+    flags = "required" if r.required else "not required"
+    why = r.known or "no reason recorded: not an expected failure of the accepted baseline"
+    return (
+        f"- `{r.claim}` in **{r.engine}** {measured}, expected {expected} ({flags}, "
+        f"{r.evidence.replace('_', ' ')}). Why: {why}"
+    )
+
+
+def _known_section(report: CheckReport, published: PublishedResults) -> list[str]:
+    known = [r for r in report.claim_rows() if r.status == "xfail"]
+    paper_bad = [
+        r for r in report.claim_rows("paper_result") if r.verdict != "pass" and not r.known
+    ]
+    other_bad = [
+        r
+        for r in report.claim_rows()
+        if r.evidence != "paper_result" and r.verdict != "pass" and not r.known and r.blocks
+    ]
+    out = ["## Known disagreements and failures", ""]
+    if report.baseline is None:
+        out.append("No accepted baseline was compared, so no failure is known in advance.")
+        out.append("")
+    if not (known or paper_bad or other_bad):
+        return out + ["Every scored claim passes in every engine.", ""]
+    if known:
+        out.append(
+            f"Expected failures recorded in `{report.baseline}` (they do not fail `check`; a "
+            "change of any verdict does):"
+        )
+        out.append("")
+        out += [_sentence(r, published) for r in known]
+        out.append("")
+    if paper_bad or other_bad:
+        out.append("Failures the accepted baseline does not expect:")
+        out.append("")
+        out += [_sentence(r, published) for r in paper_bad + other_bad]
+        out.append("")
+    return out
+
+
+def _claims_section(report: CheckReport) -> list[str]:
+    out = ["## Claims", ""]
+    if not report.claim_rows():
+        return out + ["No claims were scored.", ""]
+    c = report.counts()
+    out.append(
+        f"{len(report.claim_rows())} claim × engine rows, in one table per kind of evidence. "
+        f"Exit code of `suctionbench check`: {report.exit_code} "
+        f"({c['required_fail']} required rows fail or are not run without being expected)."
+    )
+    out.append("")
+    for evidence in EVIDENCE:
+        rows = report.claim_rows(evidence)
+        if not rows:
+            continue
+        out += [f"### {EVIDENCE_TITLES[evidence]}", "", _count_text(report.counts(evidence)), ""]
+        out += _md_table(
+            (
+                "claim",
+                "engine",
+                "source",
+                "expected",
+                "simulated",
+                "error / margin",
+                "verdict",
+                "required",
+                "calibrated",
+                "note",
+            ),
+            [
+                (
+                    r.claim,
+                    r.engine,
+                    r.source,
+                    r.expected,
+                    _fmt(r.simulated),
+                    _fmt(r.error),
+                    "expected failure" if r.status == "xfail" else r.verdict,
+                    "yes" if r.required else "no",
+                    "yes" if r.calibrated else "no",
+                    r.known or r.note,
+                )
+                for r in rows
+            ],
+        )
+        out.append("")
+    return out
+
+
+def _calibration_section(report: CheckReport, published: PublishedResults) -> list[str]:
+    cal = [c for c in published.claims if c.calibrated]
+    held = [c for c in published.claims if not c.calibrated]
+    out = ["## Calibrated and held-out claims", ""]
+    if cal:
+        ids = ", ".join(f"`{c.id}`" for c in cal)
+        out.append(
+            f"Calibration targets (a model parameter was fitted on them, so agreement "
+            f"there is by construction, not validation): {ids}."
+        )
+        for c in cal:
+            if c.note:
+                out.append(f"- `{c.id}`: {c.note}")
+    else:
+        out.append("No claim was used to calibrate the model.")
+    rows = [r for r in report.claim_rows("paper_result") if not r.calibrated]
+    c = {"pass": 0, "fail": 0, "not_run": 0}
+    for r in rows:
+        c[r.verdict] += 1
+    out.append("")
+    out.append(
+        f"The other {len(held)} claims are held-out validation. Over this run's held-out "
+        f"paper-result rows: {c['pass']} pass, {c['fail']} fail, {c['not_run']} not run."
+    )
+    return out + [""]
