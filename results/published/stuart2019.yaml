@@ -181,8 +181,10 @@ claims:
       scripts/calibrate.py, the same value for every engine; so this claim is calibration, not
       agreement. All other claims are held-out validation. CI restored (issue 10): the flag was
       switched off in commit 1ddb681 when the claim failed at the CI grid, which is no reason to
-      stop scoring it. At the CI profile's 4 cm grid a mirrored cell pair (32 cm²) is 13 % or more of a region, so the CI verdict is coarse; a CI failure is recorded in results/baselines/ci.json
-      as an expected failure with its number, and the quick and paper profiles score it on finer grids.
+      stop scoring it. At the CI profile's 4 cm grid a mirrored cell pair (32 cm²) is 13 % or
+      more of a region, so the CI verdict is coarse; a CI failure is recorded in
+      results/baselines/ci.json as an expected failure with its number, and the quick and paper
+      profiles score it on finer grids.
 
   - id: pvc_tube_grid.drag_gain_pct
     experiment: pvc_tube_grid
@@ -396,8 +398,10 @@ claims:
     calibrated: false
     note: >-
       CI restored (issue 10): the flag was switched off in commit c4e91d4 when the claim failed
-      at the CI grid, which is no reason to stop scoring it. At the CI profile's 4 cm grid a mirrored cell pair (32 cm²) is 13 % or more of a region, so the CI verdict is coarse; a CI failure is
-      recorded in results/baselines/ci.json as an expected failure with its number, and the quick and paper profiles score it on finer grids.
+      at the CI grid, which is no reason to stop scoring it. At the CI profile's 4 cm grid a
+      mirrored cell pair (32 cm²) is 13 % or more of a region, so the CI verdict is coarse; a CI
+      failure is recorded in results/baselines/ci.json as an expected failure with its number,
+      and the quick and paper profiles score it on finer grids.
 
   - id: mass_sweep.max_suction_gain_pct_above_2kg
     experiment: mass_sweep
@@ -459,8 +463,10 @@ claims:
     calibrated: false
     note: >-
       CI restored (issue 10): the flag was switched off in commit 1ddb681 when the claim failed
-      at the CI grid, which is no reason to stop scoring it. At the CI profile's 4 cm grid a mirrored cell pair (32 cm²) is 13 % or more of a region, so the CI verdict is coarse; a CI failure is
-      recorded in results/baselines/ci.json as an expected failure with its number, and the quick and paper profiles score it on finer grids.
+      at the CI grid, which is no reason to stop scoring it. At the CI profile's 4 cm grid a
+      mirrored cell pair (32 cm²) is 13 % or more of a region, so the CI verdict is coarse; a CI
+      failure is recorded in results/baselines/ci.json as an expected failure with its number,
+      and the quick and paper profiles score it on finer grids.
 
   - id: mass_sweep.area_ratio_50g_to_100g
     experiment: mass_sweep
@@ -542,8 +548,10 @@ claims:
       The simulated value is the smallest successive step of the mass-averaged gain as the pump
       scale grows. The CI sweep has one mass (1 kg) and the scales 1 and 5. CI restored (issue
       10): the flag was switched off in commit 1ddb681 when the claim failed at the CI grid,
-      which is no reason to stop scoring it. At the CI profile's 4 cm grid a mirrored cell pair (32 cm²) is 13 % or more of a region, so the CI verdict is coarse; a CI failure is recorded in
-      results/baselines/ci.json as an expected failure with its number, and the quick and paper profiles score it on finer grids.
+      which is no reason to stop scoring it. At the CI profile's 4 cm grid a mirrored cell pair
+      (32 cm²) is 13 % or more of a region, so the CI verdict is coarse; a CI failure is
+      recorded in results/baselines/ci.json as an expected failure with its number, and the
+      quick and paper profiles score it on finer grids.
 
   - id: pump_sweep.nonlinear_in_mass
     experiment: pump_sweep
@@ -621,8 +629,10 @@ claims:
     calibrated: false
     note: >-
       CI restored (issue 10): the flag was switched off in commit 1ddb681 when the claim failed
-      at the CI grid, which is no reason to stop scoring it. At the CI profile's 4 cm grid a mirrored cell pair (32 cm²) is 13 % or more of a region, so the CI verdict is coarse; a CI failure is
-      recorded in results/baselines/ci.json as an expected failure with its number, and the quick and paper profiles score it on finer grids.
+      at the CI grid, which is no reason to stop scoring it. At the CI profile's 4 cm grid a
+      mirrored cell pair (32 cm²) is 13 % or more of a region, so the CI verdict is coarse; a CI
+      failure is recorded in results/baselines/ci.json as an expected failure with its number,
+      and the quick and paper profiles score it on finer grids.
 
   - id: tilt_5deg.suction_gain_pct_tilted
     experiment: tilt_5deg
