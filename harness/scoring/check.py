@@ -322,6 +322,14 @@ def run_accept(
         f"versions {versions or '-'}",
         file=stdout,
     )
+    for entry in data["expected_failures"]:  # read them: a kept reason may have gone stale
+        measured = entry["simulated"]
+        measured = _num(measured) if isinstance(measured, float | int) else str(measured or "-")
+        print(
+            f"  {entry['claim']}@{entry['engine']} {entry['verdict']} (measured {measured}, "
+            f"expected {entry['expected']}): {entry['reason']}",
+            file=stdout,
+        )
     return 0
 
 
