@@ -9,14 +9,41 @@ tendon:
   moment_arms_source: "ASSUMED: dowel-pin tendon routing of Fig. 3(a) at a few mm from each flexure; decreasing distally so the finger curls base first"
   closing_time_s: 1.0
   closing_time_source: "Sec. IV-A: 'the finger tendons were given a controlled speed to close the fingers completely in approximately 1 s'; Fig. 6: 'The hand is closed in 1 s'"
-  servo_gain_n_per_m: 5000.0
-  servo_damping_ns_per_m: 5.0
-  servo_source: "ASSUMED: stiff tendon-speed servo (lag < 2 mm of the 24 mm stroke at free-closing tension), explicit-stable at dt = 1 ms for the 7 g distal phalanx"
-  servo_alternative: >-
-    A motor that stops advancing while stalled at the tension cap (servo 20 kN/m, preloads
-    recalibrated to x0.5) was tried on 2026-12-12 and not adopted: at the paper's 5 mm PVC grid
-    it gave suction gains of 27.0 / 10.7 / 3.6 % (MuJoCo / DART / PyBullet) against 33.4 /
-    11.1 / 7.2 % with this ramp servo, and the fingertip speed peaks (3-5 m/s) did not fall.
+  no_load_speed_ratio: 1.25
+  no_load_speed_source: >-
+    ASSUMED: the motor's no-load tendon speed is 1.25 x the nominal rate (full stroke / closing
+    time, 32.1 mm/s at 1 s), i.e. the motor runs the nominal rate at 80 % of its no-load speed.
+    It bounds the spool speed of the closing profile and how fast a released finger can close.
+    Chosen on mechanics only: with it a 1 s stroke holds the orifice at 0.35 m/s along the free
+    closing path (Sec. III-A: 'approximately 0.4 m/s'), and a base joint released late in the
+    stroke closes at no more than 16.4 x 40 mm/s = 0.66 m/s. 2x would allow 1.05 m/s, 1x
+    cannot shape the stroke at all (a constant rate: 0.53 m/s quasi-static, 0.72 m/s measured).
+  motor_time_constant_s: 0.02
+  motor_time_constant_source: "ASSUMED: mechanical time constant of a small geared DC motor (10-30 ms): the spool speed follows the profile's command as a first-order lag, and a stalled motor restarts from rest"
+  closing_profile_source: >-
+    harness.model.closing_profile: the spool speed is shaped over the spool's excursion so that
+    the orifice moves at one constant speed along the free hand's quasi-static closing path
+    (bounded by the no-load speed), the speed that completes the stroke in closing_time_s. Both
+    of the paper's statements cannot hold for a constant tendon rate on this hand: shutting in
+    1 s at a constant rate moves the orifice at 0.53 m/s while the base joint curls (2.95 rad of
+    open pose); 0.4 m/s at a constant rate takes 1.3 s. The shaped profile keeps 1 s (stated
+    twice, Sec. IV-A and Fig. 6) and 0.35 m/s quasi-static. The open pose is not moved.
+  tendon_stiffness_n_per_m: 65000.0
+  tendon_stiffness_source: >-
+    ASSUMED: the tendon itself, about 0.3 m of 0.5 mm UHMWPE line (E about 100 GPa:
+    EA / L = 65 kN/m), so that the stretch at the tension cap is 1.2 mm of the 32 mm stroke.
+    harness.model.hand bounds it for the step so that omega dt <= 1 on the straight free
+    finger's tendon-space inertia (72 kN/m at dt = 1 ms: not binding).
+  tendon_damping_ratio: 0.5
+  tendon_damping_source: "ASSUMED: half of critical damping of that tendon mode, stable for the explicit step (c dt / m = 0.95 < 2 - (omega dt)^2 / 2)"
+  servo_retired: >-
+    The excursion servo (5 kN/m, 5 N s/m, chasing a 1 s time ramp) was retired on 2026-12-13
+    (issue 9): while a finger was blocked its lag built up to the tension cap (15.6 mm of
+    stretch at 5 kN/m) and, when the contact let go, the light phalanges snapped through at
+    0.3 N m: peak orifice speeds of 1.3 / 1.5 / 3.6 m/s (MuJoCo / PyBullet / DART) on the quick
+    PVC grid. A real motor cannot reel in faster than its no-load speed. Its earlier
+    alternative (a stalling motor at 20 kN/m, tried 2026-12-12) is retired with it: its 3.9 mm
+    of stretch at the cap and its unbounded catch-up kept the same peaks.
   max_pinch_force_n: 5.5
   max_pinch_force_source: "Sec. II-A: 'The actuators provide approximately 5.5-N maximum pinch force'; the tension cap is sized from it with straight fingers by harness.kinematics (J^T f = tau)"
 

@@ -1,9 +1,11 @@
-"""The RSRX hand's mechanics, once, for every engine: tendons, preloaded springs, closing servo.
+"""The RSRX hand's mechanics, once, for every engine: tendons, preloaded springs, tendon motors.
 
 Each finger has one tendon running over its three joints with moment arms r_j (Sec. II-A,
 Fig. 3). The tendon is driven at a controlled speed so that the hand shuts in about 1 s
-(Sec. IV-A); its tension T is that of a stiff excursion servo, clipped to [0, T_max] where
-T_max gives the 5.5 N maximum pinch with straight fingers (Sec. II-A). Joint torque:
+(Sec. IV-A), by a motor with a bounded spool speed whose tension T is clipped to [0, T_max],
+T_max giving the 5.5 N maximum pinch with straight fingers (Sec. II-A); the motor and its
+closing profile are `harness.model.tendon_drive` and `harness.model.closing_profile`. Joint
+torque:
 
     tau_j = r_j T - (P_j + k_j (u_j - beta u_j^2 / (2 u_max))) - c_j qd_j
     u_j = q_j - q_open_j
@@ -23,8 +25,10 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from suctionbench.harness.model.closing_profile import ClosingProfile, quasi_static_path
 from suctionbench.harness.model.hand_model import FINGERS, HAND_DIR
 from suctionbench.harness.model.scene import HandSpec
+from suctionbench.harness.model.tendon_drive import TendonDrive, tendon_mass_kg
 
 MECHANICS_PATH = HAND_DIR / "mechanics.yaml"
 
@@ -35,8 +39,10 @@ class HandMechanics:
 
     moment_arms_m: tuple[float, ...]
     closing_time_s: float
-    servo_gain_n_per_m: float
-    servo_damping_ns_per_m: float
+    no_load_speed_ratio: float
+    motor_time_constant_s: float
+    tendon_stiffness_n_per_m: float
+    tendon_damping_ratio: float
     max_pinch_force_n: float
     preload_nm: tuple[float, ...]
     stiffness_nm_per_rad: tuple[float, ...]
@@ -51,8 +57,10 @@ class HandMechanics:
         fields = dict(
             moment_arms_m=tuple(t["moment_arms_m"]),
             closing_time_s=t["closing_time_s"],
-            servo_gain_n_per_m=t["servo_gain_n_per_m"],
-            servo_damping_ns_per_m=t["servo_damping_ns_per_m"],
+            no_load_speed_ratio=t["no_load_speed_ratio"],
+            motor_time_constant_s=t["motor_time_constant_s"],
+            tendon_stiffness_n_per_m=t["tendon_stiffness_n_per_m"],
+            tendon_damping_ratio=t["tendon_damping_ratio"],
             max_pinch_force_n=t["max_pinch_force_n"],
             preload_nm=tuple(s["preload_nm"]),
             stiffness_nm_per_rad=tuple(s["stiffness_nm_per_rad"]),
@@ -90,8 +98,9 @@ def max_tension_n(urdf_path: str, mechanics: HandMechanics) -> float:
 class TendonHand:
     """Joint torques of the four tendon-driven fingers, vectorised over all 12 joints.
 
-    `torques(t, q, qd)` is called every step; it does a handful of preallocated numpy
-    operations (no Python loop over joints).
+    `torques(t, q, qd)` is called once per step (the tendon motors advance one `timestep_s`
+    at each call); it does a handful of preallocated numpy operations (no Python loop over
+    joints).
     """
 
     def __init__(
@@ -99,6 +108,7 @@ class TendonHand:
         hand: HandSpec,
         mechanics: HandMechanics | None = None,
         closing_time_s: float | None = None,
+        timestep_s: float = 1e-3,
     ):
         self.mechanics = mechanics or HandMechanics.load()
         m = self.mechanics
@@ -122,18 +132,32 @@ class TendonHand:
         self.closing_time_s = m.closing_time_s if closing_time_s is None else closing_time_s
         self.full_excursion_m = self.routing @ self.u_max
         self._s_open = self.routing @ self.q_open
-        self._rate_ms = self.full_excursion_m / self.closing_time_s
-        self._zero_rate = np.zeros_like(self._rate_ms)
         self._spring_quadratic = self.stiffness * self.beta / (2.0 * self.u_max)
         self.max_tension_n = max_tension_n(hand.urdf_path, m)
-        self.tension_n = np.zeros(len(FINGERS))
+        self.nominal_rate_ms = float(self.full_excursion_m.max()) / self.closing_time_s
+        self.profile = ClosingProfile(
+            quasi_static_path(hand, m),
+            self.closing_time_s,
+            no_load_speed_ms=m.no_load_speed_ratio * self.nominal_rate_ms,
+        )
+        mass = tendon_mass_kg(hand, tuple(m.moment_arms_m))
+        # one explicit step resolves the lightest tendon mode: omega dt <= 1
+        stiffness = min(m.tendon_stiffness_n_per_m, mass / timestep_s**2)
+        damping = 2.0 * m.tendon_damping_ratio * np.sqrt(stiffness * mass)
+        self.drive = TendonDrive(
+            self.profile,
+            stiffness,
+            damping,
+            self.max_tension_n,
+            timestep_s,
+            time_constant_s=m.motor_time_constant_s,
+        )
+        self.tension_n = self.drive.tension_n
         self._tau = np.zeros(n_joints)
 
-    def excursion_reference(self, t_s: float) -> tuple[np.ndarray, np.ndarray]:
-        """Tendon excursion (m) from the open pose and its rate (m/s): a 1 s ramp, then hold."""
-        if t_s < self.closing_time_s:
-            return self._rate_ms * t_s, self._rate_ms
-        return self.full_excursion_m, self._zero_rate
+    def excursion_reference(self, t_s: float) -> np.ndarray:
+        """Tendon excursion (m) of an unloaded spool t seconds after the start, per finger."""
+        return np.full(len(FINGERS), self.profile.excursion_at(t_s))
 
     def spring_torque(self, q: np.ndarray) -> np.ndarray:
         """Preloaded, softening spring torque opposing curl (N m), Sec. II-A."""
@@ -141,15 +165,16 @@ class TendonHand:
         return self.preload + u * (self.stiffness - self._spring_quadratic * u)
 
     def torques(self, t_s: float, q: np.ndarray, qd: np.ndarray) -> np.ndarray:
-        """Joint torques (N m) in `hand.joint_names` order for the state at time t."""
-        s_ref, sd_ref = self.excursion_reference(t_s)
+        """Joint torques (N m) in `hand.joint_names` order for the state at time t.
+
+        The state of the tendon motors advances one step per call; `t_s` is kept for the
+        callers' records (the motors need no clock: their profile runs on their excursion).
+        """
         s = self.routing @ q - self._s_open
         sd = self.routing @ qd
-        tension = self.mechanics.servo_gain_n_per_m * (s_ref - s)
-        tension += self.mechanics.servo_damping_ns_per_m * (sd_ref - sd)
-        np.clip(tension, 0.0, self.max_tension_n, out=self.tension_n)
+        tension = self.drive.tension(s, sd)
         tau = self._tau
-        np.matmul(self.tension_n, self.routing, out=tau)
+        np.matmul(tension, self.routing, out=tau)
         tau -= self.spring_torque(q)
         tau -= self.damping * qd
         return tau

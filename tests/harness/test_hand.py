@@ -30,13 +30,14 @@ def test_open_hand_at_rest_feels_only_the_preload(hand):
     tendon = TendonHand(hand, closing_time_s=1.0)
     q_open = np.asarray(hand.joint_lower_rad)
     tau = tendon.torques(0.0, q_open, np.zeros(12))
-    # t = 0: no excursion error yet; the servo's rate feed-forward alone pulls the tendon
-    # (5 N s/m x 32.1 mm/s), against the springs' preload.
-    _, rate = tendon.excursion_reference(0.0)
-    tension = tendon.mechanics.servo_damping_ns_per_m * rate[0]
+    # t = 0: the spool sits where the tendon is (no stretch); only the tendon's damping against
+    # the spool's first-step speed pulls, against the springs' preload.
+    drive = tendon.drive
+    np.testing.assert_allclose(drive.spool_speed_ms, drive.spool_speed_ms[0])
+    tension = drive.damping_ns_per_m * drive.spool_speed_ms[0]
+    assert 0.0 < tension < 5.0
     expected = np.tile([0.006, 0.005, 0.004], 4) * tension - np.tile([0.010, 0.015, 0.020], 4)
     np.testing.assert_allclose(tau, expected, atol=1e-15)
-
 
 def test_base_joint_has_the_smallest_preload_and_stiffness_falls_with_curl(hand):
     m = HandMechanics.load()
@@ -54,7 +55,10 @@ def test_base_joint_has_the_smallest_preload_and_stiffness_falls_with_curl(hand)
 def test_tendon_routing_torque_is_moment_arm_times_tension(hand):
     tendon = TendonHand(hand)
     q = np.asarray(hand.joint_lower_rad)
-    tau = tendon.torques(0.5, q, np.zeros(12))  # large lag: tension clipped at the cap
+    tendon.torques(0.0, q, np.zeros(12))
+    # a stalled motor: every spool a full cap's stretch ahead of its blocked finger
+    tendon.drive.spool_m[:] = tendon.drive.max_stretch_m
+    tau = tendon.torques(0.001, q, np.zeros(12))  # tension clipped at the cap
     assert np.all(tendon.tension_n == pytest.approx(tendon.max_tension_n))
     spring = tendon.spring_torque(q)
     idx = {n: i for i, n in enumerate(hand.joint_names)}
@@ -66,8 +70,10 @@ def test_tendon_routing_torque_is_moment_arm_times_tension(hand):
 
 def test_excursion_reference_shuts_in_the_closing_time(hand):
     tendon = TendonHand(hand, closing_time_s=1.0)
-    s_half, rate = tendon.excursion_reference(0.5)
-    np.testing.assert_allclose(s_half, 0.5 * tendon.full_excursion_m)
-    s_end, rate_end = tendon.excursion_reference(1.2)
+    s_half = tendon.excursion_reference(0.5)
+    assert np.all((0.0 < s_half) & (s_half < tendon.full_excursion_m))
+    np.testing.assert_allclose(tendon.excursion_reference(1.0), tendon.full_excursion_m)
+    s_end = tendon.excursion_reference(1.2)
     np.testing.assert_allclose(s_end, tendon.full_excursion_m)
+    rate_end = tendon.profile.rate_ms(s_end)
     np.testing.assert_allclose(rate_end, 0.0)
