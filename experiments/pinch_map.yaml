@@ -6,7 +6,6 @@ description: >
 paper: "Sec. V-B, Fig. 14"
 kind: pinch_map
 engines: [analytic]
-conditions: [no_suction, suction]
 timing: {max_squeeze_n: 5.5}
 sweep:
   vertex_angle_deg: [1, 3, 5, 7, 9, 11, 13, 15, 17, 19, 21, 23, 25, 27, 29, 31, 33, 35, 37, 39, 41, 43, 45, 47, 49, 51, 53, 55, 57, 59, 61, 63, 65, 67, 69, 71, 73, 75, 77, 79, 81, 83, 85, 87, 89]

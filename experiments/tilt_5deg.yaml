@@ -9,11 +9,13 @@ engines: [mujoco, pybullet, dart]
 object: {shape: cylinder, diameter_m: 0.06, length_m: 0.1, mass_kg: 0.1, buoyancy: neutral, material: acrylic}
 conditions: [drag, drag_suction]
 timing: {timestep_s: 0.001, close_time_s: 1.0, hold_time_s: 0.5}
+# Not mirrored: the hand is symmetric only under a half turn about y, which maps a +5 deg tilt
+# at -x onto a -5 deg tilt at +x, so the full x range is swept.
 sweep:
   grid:
-    x_m: {start: 0.0, stop: 0.14, step: 0.01}
+    x_m: {start: -0.14, stop: 0.14, step: 0.01}
     y_m: {start: 0.0, stop: 0.12, step: 0.01}
-    mirror_x: true
+    mirror_x: false
   tilt_deg: [0.0, 5.0]
 claims:
   - tilt_5deg.suction_gain_pct_aligned
@@ -25,7 +27,7 @@ tags: [paper, acquisition]
 profiles:
   quick:
     sweep:
-      grid: {x_m: {start: 0.0, stop: 0.12, step: 0.03}, y_m: {start: 0.0, stop: 0.09, step: 0.03}}
+      grid: {x_m: {start: -0.12, stop: 0.12, step: 0.03}, y_m: {start: 0.0, stop: 0.09, step: 0.03}}
   ci:
     sweep:
-      grid: {x_m: {start: 0.0, stop: 0.12, step: 0.04}, y_m: {start: 0.0, stop: 0.08, step: 0.04}}
+      grid: {x_m: {start: -0.12, stop: 0.12, step: 0.04}, y_m: {start: 0.0, stop: 0.08, step: 0.04}}

@@ -4,7 +4,11 @@ Drag, eq. (1); suction, eqs. (2)-(6); pinch security, eqs. (7)-(8); friction, Ta
 Pure numpy: functions broadcast over arrays and give ``np.float64`` for scalar input.
 """
 
-from suctionbench.harness.physics.constants import CYLINDER_DRAG_COEFFICIENT, WATER_DENSITY_KGM3
+from suctionbench.harness.physics.constants import (
+    CYLINDER_DRAG_COEFFICIENT,
+    FLAT_PLATE_DRAG_COEFFICIENT,
+    WATER_DENSITY_KGM3,
+)
 from suctionbench.harness.physics.drag import drag_force
 from suctionbench.harness.physics.friction import (
     FRICTION_MATERIALS,
@@ -34,6 +38,7 @@ from suctionbench.harness.physics.suction import (
 
 __all__ = [
     "CYLINDER_DRAG_COEFFICIENT",
+    "FLAT_PLATE_DRAG_COEFFICIENT",
     "FRICTION_MATERIALS",
     "FRICTION_MEDIA",
     "FRICTION_STATES",

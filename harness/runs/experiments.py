@@ -113,6 +113,9 @@ def _acquisition(exp: Experiment, engines: list[str]) -> list:
                     orifice_diameter_m=orifice.diameter_m,
                     pad_width_m=orifice.pad_width_m,
                     medium=exp.medium.name,
+                    density_kgm3=exp.medium.density_kgm3,
+                    drag_coefficient=exp.medium.drag_coefficient,
+                    finger_hydrodynamics=exp.finger_hydrodynamics,
                     friction_state=exp.friction_state,
                     friction_under_suction=exp.friction_under_suction,
                     timestep_s=exp.timing.timestep_s,
@@ -145,8 +148,10 @@ def _suction_curve(exp: Experiment, engines: list[str]) -> list:
             max_force_n=exp.pump.max_force_n,
             orifice_diameter_m=orifice.diameter_m,
             pad_width_m=orifice.pad_width_m,
+            density_kgm3=exp.medium.density_kgm3,
             timestep_s=exp.timing.timestep_s,
             seed=seed,
+            solver=_solver(exp, engine),
         )
         for engine, gap, seed in itertools.product(
             engines, exp.sweep.gap_m.values(), exp.sweep.seeds
@@ -167,6 +172,7 @@ def _friction(exp: Experiment, engines: list[str]) -> list:
             timestep_s=exp.timing.timestep_s,
             seed=seed,
             solver=_solver(exp, engine),
+            max_force_n=exp.pump.max_force_n,
         )
         for engine, material, medium, seed in itertools.product(
             engines,
@@ -202,6 +208,8 @@ def _pinch(exp: Experiment, engines: list[str]) -> list:
             max_force_n=exp.pump.max_force_n,
             orifice_diameter_m=orifice.diameter_m,
             pad_width_m=orifice.pad_width_m,
+            density_kgm3=exp.medium.density_kgm3,
+            friction_under_suction=exp.friction_under_suction,
             timestep_s=exp.timing.timestep_s,
             # Sec. V-B: "We assume that suction flow does not apply an adhesive contact force":
             # the suction pulls the prism, its reaction is carried by the hand, not the pad.

@@ -118,6 +118,10 @@ class ObjectSpec(_Strict):
         missing = [k for k in need if getattr(self, k) is None]
         if missing:
             raise ValueError(f"a {self.shape} needs {', '.join(missing)}")
+        dims = ("diameter_m", "length_m", "size_m", "side_length_m")
+        extra = [k for k in dims if k not in need and getattr(self, k) is not None]
+        if extra:
+            raise ValueError(f"a {self.shape} takes no {', '.join(extra)} (it would be ignored)")
         if self.size_m is not None and len(self.size_m) != 3:
             raise ValueError("size_m needs three edge lengths")
         return self
@@ -180,6 +184,11 @@ class Experiment(_Strict):
     conditions: list[str] = []
     friction_state: Literal["static", "dynamic"] = "static"
     friction_under_suction: bool = False
+    finger_hydrodynamics: bool = Field(
+        default=False,
+        description="Drag on every phalanx (harness.model.finger_water); the paper puts drag "
+        "on the object only (Sec. IV-A), so off by default.",
+    )
     timing: Timing = Timing()
     sweep: Sweep = Sweep()
     solver: dict[str, dict[str, Any]] = {}
@@ -353,9 +362,30 @@ def validate_file(path: str | Path) -> list[str]:
     return [_format(*p) for p in problems]
 
 
+def _semantic(path: Path, exp: Experiment, lines: dict[tuple, int], profile: str | None):
+    """Problems a valid document can still have: fields that would reach no trial of its kind,
+    and a mirrored grid where the hand's symmetry does not hold (`harness.runs.field_use`)."""
+    from suctionbench.harness.runs.field_use import mirror_problems, unused_fields
+
+    problems = []
+    for field, message in unused_fields(exp) + mirror_problems(exp):
+        loc = tuple(field.split("."))
+        line = None
+        for n in range(len(loc), -1, -1):
+            if profile is not None and ("profiles", profile) + loc[:n] in lines:
+                line = lines[("profiles", profile) + loc[:n]]
+                break
+            if loc[:n] in lines:
+                line = lines[loc[:n]]
+                break
+        shown = f"profiles.{profile} -> {field}" if profile is not None else field
+        problems.append((str(path), line, shown, message))
+    return problems
+
+
 def _validate(path: Path, data: dict, lines: dict[tuple, int], profile: str | None):
     try:
-        Experiment.model_validate(data)
+        exp = Experiment.model_validate(data)
     except ValidationError as exc:
         problems = []
         for err in exc.errors():
@@ -375,7 +405,7 @@ def _validate(path: Path, data: dict, lines: dict[tuple, int], profile: str | No
                     break
             problems.append((str(path), line, field, _message(err)))
         return problems
-    return []
+    return _semantic(path, exp, lines, profile)
 
 
 def _message(err: dict) -> str:

@@ -43,6 +43,7 @@ from typing import Any, TextIO
 import pandas as pd
 
 from suctionbench.harness.paths import BASELINES_DIR, EXPERIMENTS_DIR
+from suctionbench.harness.scoring import truncation
 from suctionbench.harness.scoring.claims import (
     EXPERIMENTS,
     Claim,
@@ -488,6 +489,8 @@ def score_claim(claim: Claim, engine: str, metrics: Mapping[str, Any] | None) ->
         simulated, note = None, "engine has no trials in this run"
     else:
         simulated, note = _resolve(metrics.get(key), claim)
+        if simulated is None:
+            note = truncation.note(claim.experiment, claim.metric, metrics) or note
     others: dict[str, float | None] = {}
     if claim.kind == "ordering" and claim.other_metric is not None and metrics is not None:
         other, other_note = _resolve(
@@ -496,7 +499,8 @@ def score_claim(claim: Claim, engine: str, metrics: Mapping[str, Any] | None) ->
         if claim.other_metric != claim.metric:
             others[claim.other_metric] = other
         if other is None and simulated is not None:
-            note = f"{claim.other_metric}: {other_note}"
+            cut = truncation.note(claim.experiment, claim.other_metric, metrics)
+            note = f"{claim.other_metric}: {cut or other_note}"
     verdict = evaluate_claim(claim, simulated, others)
     if verdict.verdict != "not_run" and note.startswith("metric not"):
         note = ""

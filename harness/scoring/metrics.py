@@ -48,6 +48,7 @@ from suctionbench.harness.physics import (
     suction_force,
     transition_distance,
 )
+from suctionbench.harness.scoring import truncation
 
 __all__ = [
     "ACQUISITION_EXPERIMENTS",
@@ -1363,6 +1364,8 @@ def experiment_metrics(
     for engine in _engines(df):
         rows = df[df["engine"].astype(str) == engine]
         metrics = scorer(rows, params)
+        if name in ACQUISITION_EXPERIMENTS or _looks_like_acquisition(rows):
+            metrics = truncation.apply(name, rows, params, metrics)
         for metric, condition in pairs:
             try:
                 value = conditioned(rows, metric, condition)

@@ -5,17 +5,8 @@ palm centre with the object touching the palm, x across the palm, y away from it
 tilted about +x (Sec. IV-D); the tendons close the hand in about 1 s, then hold; the outcome is
 classified from contacts and object motion.
 
-Outcomes (checked in this order, at the end of the hold):
-    diverged          the state held NaN/inf or ran away (object faster than 20 m/s or 5 m away);
-    power_grasp       object at rest (< 5 cm/s), touched by fingers of both sides, and by three
-                      or more fingers or by the palm;
-    two_finger_grasp  object at rest, held by exactly two fingers of opposite sides, not only by
-                      the fingertips (Sec. IV-D, Fig. 11's red asterisks);
-    pinch             object at rest, held by distal phalanges only, both sides;
-    pushed_away       the fingers touched the object but it is not held;
-    missed            no finger ever touched the object.
-Success (the grasp region of Figs. 7-11) is `power_grasp` or `two_finger_grasp`: the object
-"pulled into a stable grasp".
+The outcome and the paper's success test ("the cylinder will be pulled into the palm",
+Sec. IV-D) are `harness.trials.outcome`.
 """
 
 from __future__ import annotations
@@ -27,19 +18,26 @@ from typing import Any
 
 import numpy as np
 
+from suctionbench.harness.model.finger_water import FingerWater
 from suctionbench.harness.model.geometry import make_body, quat_about_x, quat_to_matrix
 from suctionbench.harness.model.hand import HandMechanics, TendonHand
 from suctionbench.harness.model.hand_model import FINGERS, hand_spec
 from suctionbench.harness.model.scene import PairFriction, Scene
 from suctionbench.harness.model.water import WaterForces
-from suctionbench.harness.physics import Orifice, Pump, SuctionModel, friction_coefficient
+from suctionbench.harness.physics import (
+    CYLINDER_DRAG_COEFFICIENT,
+    WATER_DENSITY_KGM3,
+    Orifice,
+    Pump,
+    SuctionModel,
+    friction_coefficient,
+)
 from suctionbench.harness.trials.divergence import blew_up
+from suctionbench.harness.trials.outcome import OUTCOMES, SUCCESS, classify, palm_face, palm_gap_m
+
+__all__ = ["CONDITIONS", "OUTCOMES", "SUCCESS", "AcquisitionTrial", "TrialResult", "classify"]
 
 CONDITIONS = ("no_hydro", "drag", "drag_suction")
-OUTCOMES = ("power_grasp", "two_finger_grasp", "pinch", "pushed_away", "missed", "diverged")
-SUCCESS = frozenset({"power_grasp", "two_finger_grasp"})
-
-_REST_SPEED_MS = 0.05
 _CONTACT_SAMPLE_STEPS = 10
 _FINAL_WINDOW_S = 0.1
 
@@ -84,6 +82,9 @@ class AcquisitionTrial:
     orifice_diameter_m: float = Orifice().diameter_m
     pad_width_m: float = Orifice().pad_width_m
     medium: str = "water"
+    density_kgm3: float = WATER_DENSITY_KGM3
+    drag_coefficient: float = CYLINDER_DRAG_COEFFICIENT
+    finger_hydrodynamics: bool = False
     friction_state: str = "static"
     friction_under_suction: bool = False
     timestep_s: float = 1e-3
@@ -105,7 +106,8 @@ class AcquisitionTrial:
         if self.condition != "drag_suction":
             return None
         pump = Pump(self.max_flow_m3s, self.max_force_n).scaled(self.pump_scale)
-        return SuctionModel(pump, Orifice(self.orifice_diameter_m, self.pad_width_m))
+        orifice = Orifice(self.orifice_diameter_m, self.pad_width_m)
+        return SuctionModel(pump, orifice, density_kgm3=self.density_kgm3)
 
 
 @dataclass
@@ -120,12 +122,15 @@ class TrialResult:
     final_position_m: list[float]
     finger_contacts: dict[str, int]
     palm_contact: bool
+    final_palm_gap_m: float
+    final_angular_speed_rads: float
     peak_suction_n: float
     peak_drag_n: float
     engine_version: str
     solver_settings: dict[str, Any]
     closing_time_s: float = math.nan
     peak_fingertip_speed_ms: float = 0.0
+    peak_fingertip_speed_time_s: float = math.nan
     max_tension_n: float = math.nan
     message: str = ""
 
@@ -165,35 +170,6 @@ def _finger_of(link: str) -> str | None:
     return None
 
 
-def classify(
-    diverged: bool,
-    at_rest: bool,
-    touching: dict[str, set[str]],
-    palm: bool,
-    ever_touched: bool,
-) -> str:
-    """The outcome of a trial from its final contacts and motion (module docstring).
-
-    Args:
-        diverged: the simulation blew up.
-        at_rest: the object's final speed is below 5 cm/s.
-        touching: finger -> set of its links touching the object at the end of the hold.
-        palm: the palm touches the object at the end.
-        ever_touched: a finger touched the object at some time.
-    """
-    if diverged:
-        return "diverged"
-    sides = {finger.split("_")[0] for finger in touching}
-    if at_rest and len(sides) == 2:
-        only_tips = all(links <= {f"{f}_p3"} for f, links in touching.items())
-        if len(touching) >= 3 or palm:
-            return "power_grasp"
-        if only_tips:
-            return "pinch"
-        return "two_finger_grasp"
-    return "pushed_away" if ever_touched else "missed"
-
-
 class HarnessHooks:
     """Everything the harness does in one step before `adapter.step()`, for every engine.
 
@@ -206,14 +182,25 @@ class HarnessHooks:
         self.adapter = adapter
         self.scene = scene
         self.tendon = TendonHand(
-            hand, HandMechanics.load(**dict(trial.mechanics)), closing_time_s=trial.close_time_s
+            hand,
+            HandMechanics.load(**dict(trial.mechanics)),
+            closing_time_s=trial.close_time_s,
+            timestep_s=trial.timestep_s,
         )
         self.q_open = np.asarray(hand.joint_lower_rad)
         self.water = None
+        self.finger_water = None
         if trial.condition != "no_hydro":
             self.water = WaterForces(
-                scene.body("object"), hand.distal_link_names, trial.suction_model(), drag=True
+                scene.body("object"),
+                hand.distal_link_names,
+                trial.suction_model(),
+                drag=True,
+                density_kgm3=trial.density_kgm3,
+                drag_coefficient=trial.drag_coefficient,
             )
+            if trial.finger_hydrodynamics:
+                self.finger_water = FingerWater(hand, density_kgm3=trial.density_kgm3)
         self.suction = self.water is not None and self.water.suction is not None
         self.switch_friction = self.suction and trial.friction_under_suction
         self.mu_water = scene.pair_mu("hand", "object")
@@ -228,7 +215,11 @@ class HarnessHooks:
         """Set this step's torques and forces; returns the object state and joint angles."""
         adapter = self.adapter
         q, qd = adapter.joint_state()
-        adapter.set_joint_torques(self.tendon.torques(t_s, q, qd))
+        tau = self.tendon.torques(t_s, q, qd)
+        if self.finger_water is not None:
+            positions, rotations = adapter.link_poses(self.finger_water.links)
+            tau = tau + self.finger_water.torques(positions, rotations, qd)
+        adapter.set_joint_torques(tau)
         state = adapter.body_state("object")
         water = self.water
         if water is not None:
@@ -273,7 +264,7 @@ def run_acquisition(trial: AcquisitionTrial, recorder=None) -> TrialResult:
     touching: dict[str, set[str]] = {}
     palm = False
     excursions: list[tuple[float, np.ndarray]] = []
-    last_tips, last_tip_step, peak_tip_speed = None, 0, 0.0
+    last_tips, last_tip_step, peak_tip_speed, peak_tip_time = None, 0, 0.0, math.nan
     diverged = False
     message = ""
     step = 0
@@ -293,7 +284,9 @@ def run_acquisition(trial: AcquisitionTrial, recorder=None) -> TrialResult:
                 tips = adapter.frame_poses()[0]
                 if last_tips is not None:
                     speed = float(np.sqrt(((tips - last_tips) ** 2).sum(axis=1).max()))
-                    peak_tip_speed = max(peak_tip_speed, speed / ((step - last_tip_step) * dt))
+                    speed /= (step - last_tip_step) * dt
+                    if speed > peak_tip_speed:
+                        peak_tip_speed, peak_tip_time = speed, t
                 last_tips, last_tip_step = tips.copy(), step
                 contacts = _object_contacts(adapter.contacts())
                 if contacts:
@@ -310,9 +303,20 @@ def run_acquisition(trial: AcquisitionTrial, recorder=None) -> TrialResult:
         message = f"engine failure at step {step}: {exc}"
     final = adapter.body_state("object")
     speed = float(np.linalg.norm(final.linear_velocity_ms))
+    spin = float(np.linalg.norm(final.angular_velocity_rads))
     if not np.all(np.isfinite(final.position_m)):
         diverged = True
-    outcome = classify(diverged, speed < _REST_SPEED_MS, touching, palm, ever_touched)
+    gap = math.nan
+    if not diverged:
+        body = hooks.scene.body("object")
+        gap = palm_gap_m(
+            body.shape,
+            dict(body.dims),
+            final.position_m,
+            quat_to_matrix(final.quat_wxyz),
+            palm_face(hooks.scene.hand.urdf_path),
+        )
+    outcome = classify(diverged, speed, spin, touching, palm, gap, ever_touched)
     counts = {finger: len(touching.get(finger, ())) for finger in FINGERS}
     return TrialResult(
         outcome=outcome,
@@ -323,12 +327,15 @@ def run_acquisition(trial: AcquisitionTrial, recorder=None) -> TrialResult:
         final_position_m=[float(x) for x in final.position_m],
         finger_contacts=counts,
         palm_contact=palm,
+        final_palm_gap_m=gap,
+        final_angular_speed_rads=spin,
         peak_suction_n=hooks.peak_suction_n,
         peak_drag_n=hooks.peak_drag_n,
         engine_version=adapter.engine_version(),
         solver_settings=adapter.solver_settings(),
         closing_time_s=_closing_time(excursions),
         peak_fingertip_speed_ms=peak_tip_speed,
+        peak_fingertip_speed_time_s=peak_tip_time,
         max_tension_n=tendon.max_tension_n,
         message=message,
     )

@@ -84,6 +84,7 @@ from suctionbench.harness.physics import (
     FRICTION_MATERIALS,
     FRICTION_MEDIA,
     FRICTION_STATES,
+    WATER_DENSITY_KGM3,
     Orifice,
     Pump,
     SuctionModel,
@@ -128,6 +129,7 @@ class PinchTrial:
         mass_kg: prism mass [kg] (neutrally buoyant).
         max_flow_m3s, max_force_n, pump_scale, orifice_diameter_m, pad_width_m: the suction
             law (RSRX defaults, Fig. 5); `pad_width_m` is also the pads' width.
+        density_kgm3: the water's density rho in the suction law (eqs. 2, 6).
         friction_under_suction: with suction, use Table I's `suction` row (module docstring).
         suction_reaction: `pads` or `ground`, where the suction's reaction acts.
         initial_hold_s: duration of the initial hold [s].
@@ -154,6 +156,7 @@ class PinchTrial:
     pump_scale: float = 1.0
     orifice_diameter_m: float = Orifice().diameter_m
     pad_width_m: float = Orifice().pad_width_m
+    density_kgm3: float = WATER_DENSITY_KGM3
     friction_under_suction: bool = True
     suction_reaction: str = "pads"
     initial_hold_s: float = 0.3
@@ -197,7 +200,8 @@ class PinchTrial:
         if self.condition != "suction":
             return None
         pump = Pump(self.max_flow_m3s, self.max_force_n).scaled(self.pump_scale)
-        return SuctionModel(pump, Orifice(self.orifice_diameter_m, self.pad_width_m))
+        orifice = Orifice(self.orifice_diameter_m, self.pad_width_m)
+        return SuctionModel(pump, orifice, density_kgm3=self.density_kgm3)
 
     @property
     def suction_force_n(self) -> float:

@@ -35,6 +35,7 @@ from suctionbench.harness.model.hand_model import hand_spec
 from suctionbench.harness.model.scene import PairFriction, Scene
 from suctionbench.harness.model.water import WaterForces
 from suctionbench.harness.physics import (
+    WATER_DENSITY_KGM3,
     Orifice,
     Pump,
     SuctionModel,
@@ -64,6 +65,7 @@ class SuctionCurveTrial:
         pump_scale: factor on both Q_max and F_max (the pump sweep of Fig. 10).
         orifice_diameter_m: orifice diameter d1 [m] (21 mm^2, Sec. III-B).
         pad_width_m: fingertip width d2 [m] (not given by the paper; 16 mm).
+        density_kgm3: the water's density rho (eqs. 2, 6).
         timestep_s: time step [s].
         seed: kept for the record schema; the trial draws no random numbers.
         solver: engine solver overrides, as (key, value) pairs.
@@ -76,6 +78,7 @@ class SuctionCurveTrial:
     pump_scale: float = 1.0
     orifice_diameter_m: float = Orifice().diameter_m
     pad_width_m: float = Orifice().pad_width_m
+    density_kgm3: float = WATER_DENSITY_KGM3
     timestep_s: float = 1e-3
     seed: int = 0
     solver: tuple[tuple[str, Any], ...] = ()
@@ -83,7 +86,8 @@ class SuctionCurveTrial:
     def suction_model(self) -> SuctionModel:
         """The fingertip suction law of eq. (5) for this trial's pump and orifice."""
         pump = Pump(self.max_flow_m3s, self.max_force_n).scaled(self.pump_scale)
-        return SuctionModel(pump, Orifice(self.orifice_diameter_m, self.pad_width_m))
+        orifice = Orifice(self.orifice_diameter_m, self.pad_width_m)
+        return SuctionModel(pump, orifice, density_kgm3=self.density_kgm3)
 
 
 @dataclass

@@ -214,9 +214,13 @@ MASSES = (0.05, 0.1, 1.0, 2.0, 5.0, 10.0)
 def test_mass_sweep_known_gains():
     drag = {0.05: 20, 0.1: 20, 1.0: 10, 2.0: 8, 5.0: 5, 10.0: 4}
     suction = {0.05: 30, 0.1: 30, 1.0: 15, 2.0: 9, 5.0: 5, 10.0: 4}
+    # regions inside a 7 x 7 corner of an 8 x 8 grid: none touches the grid's outer edge
     df = pd.concat(
-        [grid(first_cells(drag[m]), condition="drag", mass=m) for m in MASSES]
-        + [grid(first_cells(suction[m]), condition="drag_suction", mass=m) for m in MASSES]
+        [grid(first_cells(drag[m], n=7), n=8, condition="drag", mass=m) for m in MASSES]
+        + [
+            grid(first_cells(suction[m], n=7), n=8, condition="drag_suction", mass=m)
+            for m in MASSES
+        ]
     )
     m = experiment_metrics("mass_sweep", df, {"grid_step_m": STEP, "mirror_x": False})["mujoco"]
     assert [g for _, g in m["suction_gain_pct_vs_mass"]] == pytest.approx([50, 50, 50, 12.5, 0, 0])
@@ -235,10 +239,13 @@ def test_mass_sweep_known_gains():
 def test_pump_sweep_known_sensitivities():
     n_drag = {0.1: 20, 1.0: 10, 10.0: 5}
     rate = {0.1: 10.0, 1.0: 40.0, 10.0: 0.0}  # gain % per unit pump scale
-    parts = [grid(first_cells(n_drag[m]), condition="drag", mass=m) for m in n_drag]
+    # regions inside a 7 x 7 corner of an 8 x 8 grid: none touches the grid's outer edge
+    parts = [grid(first_cells(n_drag[m], n=7), n=8, condition="drag", mass=m) for m in n_drag]
     for m, s in itertools.product(n_drag, (1.0, 2.0, 5.0)):
         cells = round(n_drag[m] * (1 + rate[m] * s / 100))
-        parts.append(grid(first_cells(cells), condition="drag_suction", mass=m, scale=s))
+        parts.append(
+            grid(first_cells(cells, n=7), n=8, condition="drag_suction", mass=m, scale=s)
+        )
     df = pd.concat(parts)
     m = experiment_metrics("pump_sweep", df, {"grid_step_m": STEP, "mirror_x": False})["mujoco"]
     at_2x = m[metric_key("suction_gain_pct_vs_mass", {"pump_scale": 2.0})]

@@ -23,6 +23,14 @@ def test_every_shipped_experiment_validates(path, capsys):
     assert capsys.readouterr().out.strip().endswith("ok")
 
 
+def test_tilted_sweep_covers_the_full_x_range_unmirrored():
+    # the hand's half turn about y maps +5 deg at -x onto -5 deg at +x: nothing to mirror
+    for profile in (None, "quick", "ci"):
+        grid = load_experiment(EXPERIMENTS_DIR / "tilt_5deg.yaml", profile).sweep.grid
+        assert not grid.mirror_x
+        assert grid.x_m.start == -grid.x_m.stop
+
+
 def test_every_paper_experiment_is_shipped():
     assert {p.stem for p in EXPERIMENTS_DIR.glob("*.yaml")} == set(PAPER_EXPERIMENTS)
 
@@ -47,6 +55,14 @@ BAD = {
     "unknown_engine": (
         GOOD.replace("engines: [mujoco, pybullet, dart]", "engines: [gazebo]"),
         "engines: unknown engine 'gazebo'",
+    ),
+    "mirror_with_tilt": (
+        GOOD.replace("    mirror_x: true\n", "    mirror_x: true\n  tilt_deg: [0.0, 5.0]\n"),
+        "sweep.grid.mirror_x: a tilt of 5 deg at -x is a tilt of -5 deg at +x",
+    ),
+    "field_with_no_effect": (
+        GOOD.replace("hold_time_s: 0.5}", "hold_time_s: 0.5, ramp_rate_ns: 3.0}"),
+        "timing.ramp_rate_ns: has no effect on an experiment of kind acquisition",
     ),
 }
 
