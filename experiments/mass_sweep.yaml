@@ -15,6 +15,12 @@ sweep:
     y_m: {start: 0.0, stop: 0.12, step: 0.01}
     mirror_x: true
   mass_kg: [0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0]
+# DART's default Dantzig solver holds only 0.8-0.9 of the set mu with two contacts on a free
+# body (experiments/triangle_pinch.yaml); a grasp holds the object by many contacts, so the
+# grasp trials use NSGS, which gives the set mu, at about 8x the wall time of a DART trial
+# (docs/faithful_acquisition.md). Rerun with `solver: {}` to see the Dantzig numbers.
+solver:
+  dart: {lcp_solver: nsgs}
 claims:
   - mass_sweep.area_no_suction_vs_mass
   - mass_sweep.area_suction_vs_mass

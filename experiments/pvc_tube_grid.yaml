@@ -9,11 +9,19 @@ engines: [mujoco, pybullet, dart]
 object: {shape: cylinder, diameter_m: 0.048, length_m: 0.1, mass_kg: 0.110, buoyancy: neutral, material: acrylic}
 conditions: [no_hydro, drag, drag_suction]
 timing: {timestep_s: 0.001, close_time_s: 1.0, hold_time_s: 0.5}
+# x reaches 18 cm: with drag and suction the region reaches x = 14 cm near the palm (quick
+# profile, every engine), so a grid ending there would cut it (harness.scoring.truncation).
 sweep:
   grid:
-    x_m: {start: 0.0, stop: 0.14, step: 0.005}
+    x_m: {start: 0.0, stop: 0.18, step: 0.005}
     y_m: {start: 0.0, stop: 0.12, step: 0.005}
     mirror_x: true
+# DART's default Dantzig solver holds only 0.8-0.9 of the set mu with two contacts on a free
+# body (experiments/triangle_pinch.yaml); a grasp holds the object by many contacts, so the
+# grasp trials use NSGS, which gives the set mu, at about 8x the wall time of a DART trial
+# (docs/faithful_acquisition.md). Rerun with `solver: {}` to see the Dantzig numbers.
+solver:
+  dart: {lcp_solver: nsgs}
 claims:
   - pvc_tube_grid.suction_gain_pct
   - pvc_tube_grid.drag_gain_pct
@@ -26,6 +34,6 @@ claims:
 tags: [paper, acquisition]
 profiles:
   quick:
-    sweep: {grid: {x_m: {start: 0.0, stop: 0.14, step: 0.02}, y_m: {start: 0.0, stop: 0.12, step: 0.02}}}
+    sweep: {grid: {x_m: {start: 0.0, stop: 0.18, step: 0.02}, y_m: {start: 0.0, stop: 0.12, step: 0.02}}}
   ci:
     sweep: {grid: {x_m: {start: 0.0, stop: 0.12, step: 0.04}, y_m: {start: 0.0, stop: 0.08, step: 0.04}}}

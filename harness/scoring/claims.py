@@ -95,7 +95,7 @@ METRICS: Mapping[str, Mapping[str, str]] = {
         "suction_gain_pct": "100 (area_drag_suction / area_drag - 1) [%]",
         "drag_gain_pct": "100 (area_drag / area_none - 1) [%]",
         "closing_time_s": "time for the tendons to close the empty hand [s]",
-        "max_fingertip_speed_ms": "peak fingertip speed relative to the palm [m/s]",
+        "max_fingertip_speed_ms": "peak fingertip speed relative to the palm, empty hand [m/s]",
         "max_object_reynolds": "peak object Reynolds number rho v D / mu [1]",
         "ray_reach_drag_12deg_m": "farthest success along the 12 deg ray, drag only [m]",
         "ray_reach_drag_suction_12deg_m": "same with drag and suction [m]",

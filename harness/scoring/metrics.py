@@ -647,6 +647,19 @@ def _closing_time_s(df: pd.DataFrame) -> float | None:
     return float(np.median(empty)) if empty else None
 
 
+def _empty_hand_peak_speed_ms(df: pd.DataFrame) -> float | None:
+    """Peak fingertip speed of the trials where no finger touched the object (Sec. III-A).
+
+    "The fingertips move at a maximum speed of approximately 0.4 m/s relative to the palm"
+    describes the hand's actuation, so, like `_closing_time_s`, it is read where nothing
+    stops the fingers (``missed``). The grid's own statistics, contacts included, are
+    ``fingertip_speed_p95_ms`` and ``fingertip_speed_max_ms``.
+    """
+    if "peak_fingertip_speed_ms" not in df.columns:
+        return _peak(df, "max_fingertip_speed_ms")
+    return _peak(df[df["outcome"] == "missed"], "peak_fingertip_speed_ms")
+
+
 def _peak(df: pd.DataFrame, *columns: str) -> float | None:
     for column in columns:
         if column in df.columns:
@@ -698,11 +711,11 @@ def _grid_metrics(df: pd.DataFrame, params: Mapping[str, Any], rays: bool) -> Me
     _put(out, "suction_gain_pct", _gain(areas["drag_suction"], areas["drag"]))
     _put(out, "drag_gain_pct", _gain(areas["drag"], areas["no_hydro"]))
     _put(out, "closing_time_s", _closing_time_s(df))
-    _put(
-        out,
-        "max_fingertip_speed_ms",
-        _peak(df, "max_fingertip_speed_ms", "peak_fingertip_speed_ms"),
-    )
+    _put(out, "max_fingertip_speed_ms", _empty_hand_peak_speed_ms(df))
+    speeds = _finite(df["peak_fingertip_speed_ms"]) if "peak_fingertip_speed_ms" in df else []
+    if speeds:  # over every trial of the grid: contacts included (reported, not claimed)
+        _put(out, "fingertip_speed_p95_ms", float(np.percentile(speeds, 95)))
+        _put(out, "fingertip_speed_max_ms", float(max(speeds)))
     _put(out, "max_object_reynolds", _max_reynolds(df, params))
     if rays:
         for condition in ("drag", "drag_suction"):

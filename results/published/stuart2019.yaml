@@ -221,7 +221,11 @@ claims:
     required: false
     ci: true
     calibrated: false
-    note: Not required. This is an approximate description of the hardware, not a result.
+    note: >-
+      Not required. This is an approximate description of the hardware, not a result. Read on
+      the empty hand's closing (the trials no finger touched), like closing_time_s; the
+      grid's 95th percentile and maximum, contacts included, are reported beside it as
+      fingertip_speed_p95_ms and fingertip_speed_max_ms.
 
   - id: pvc_tube_grid.max_object_reynolds
     experiment: pvc_tube_grid
