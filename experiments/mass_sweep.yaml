@@ -9,9 +9,12 @@ engines: [mujoco, pybullet, dart]
 object: {shape: cylinder, diameter_m: 0.06, length_m: 0.1, mass_kg: 0.1, buoyancy: neutral, material: acrylic}
 conditions: [drag, drag_suction]
 timing: {timestep_s: 0.001, close_time_s: 1.0, hold_time_s: 0.5}
+# The grid reaches x = 18 cm (20 cm for the stronger pumps) and y = 12 cm: the PVC tube's
+# region reaches x = 14 cm near the palm, and a grid ending at a region's edge cuts it
+# (harness.scoring.truncation: its area and gain claims are then not scored).
 sweep:
   grid:
-    x_m: {start: 0.0, stop: 0.14, step: 0.01}
+    x_m: {start: 0.0, stop: 0.18, step: 0.01}
     y_m: {start: 0.0, stop: 0.12, step: 0.01}
     mirror_x: true
   mass_kg: [0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0]
@@ -36,9 +39,9 @@ tags: [paper, acquisition]
 profiles:
   quick:
     sweep:
-      grid: {x_m: {start: 0.0, stop: 0.12, step: 0.03}, y_m: {start: 0.0, stop: 0.09, step: 0.03}}
+      grid: {x_m: {start: 0.0, stop: 0.18, step: 0.03}, y_m: {start: 0.0, stop: 0.12, step: 0.03}}
       mass_kg: [0.05, 0.1, 1.0, 10.0]
   ci:
     sweep:
-      grid: {x_m: {start: 0.0, stop: 0.12, step: 0.04}, y_m: {start: 0.0, stop: 0.08, step: 0.04}}
+      grid: {x_m: {start: 0.0, stop: 0.16, step: 0.04}, y_m: {start: 0.0, stop: 0.12, step: 0.04}}
       mass_kg: [0.1, 10.0]

@@ -36,4 +36,4 @@ profiles:
   quick:
     sweep: {grid: {x_m: {start: 0.0, stop: 0.18, step: 0.02}, y_m: {start: 0.0, stop: 0.12, step: 0.02}}}
   ci:
-    sweep: {grid: {x_m: {start: 0.0, stop: 0.12, step: 0.04}, y_m: {start: 0.0, stop: 0.08, step: 0.04}}}
+    sweep: {grid: {x_m: {start: 0.0, stop: 0.16, step: 0.04}, y_m: {start: 0.0, stop: 0.12, step: 0.04}}}

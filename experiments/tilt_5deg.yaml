@@ -11,9 +11,12 @@ conditions: [drag, drag_suction]
 timing: {timestep_s: 0.001, close_time_s: 1.0, hold_time_s: 0.5}
 # Not mirrored: the hand is symmetric only under a half turn about y, which maps a +5 deg tilt
 # at -x onto a -5 deg tilt at +x, so the full x range is swept.
+# The grid reaches x = 18 cm (20 cm for the stronger pumps) and y = 12 cm: the PVC tube's
+# region reaches x = 14 cm near the palm, and a grid ending at a region's edge cuts it
+# (harness.scoring.truncation: its area and gain claims are then not scored).
 sweep:
   grid:
-    x_m: {start: -0.14, stop: 0.14, step: 0.01}
+    x_m: {start: -0.18, stop: 0.18, step: 0.01}
     y_m: {start: 0.0, stop: 0.12, step: 0.01}
     mirror_x: false
   tilt_deg: [0.0, 5.0]
@@ -33,7 +36,7 @@ tags: [paper, acquisition]
 profiles:
   quick:
     sweep:
-      grid: {x_m: {start: -0.12, stop: 0.12, step: 0.03}, y_m: {start: 0.0, stop: 0.09, step: 0.03}}
+      grid: {x_m: {start: -0.18, stop: 0.18, step: 0.03}, y_m: {start: 0.0, stop: 0.12, step: 0.03}}
   ci:
     sweep:
-      grid: {x_m: {start: -0.12, stop: 0.12, step: 0.04}, y_m: {start: 0.0, stop: 0.08, step: 0.04}}
+      grid: {x_m: {start: -0.16, stop: 0.16, step: 0.04}, y_m: {start: 0.0, stop: 0.12, step: 0.04}}

@@ -60,4 +60,4 @@ springs:
   stiffness_drop_at_full_curl: 0.5
   stiffness_drop_source: "Sec. II-A: 'As each joint curls, the effective moment arm of the extension spring diminishes, reducing overall stiffness'; the 50 % drop over the joint range is ASSUMED"
   damping_nms_per_rad: [3.0e-4, 2.0e-4, 1.0e-4]
-  damping_source: "ASSUMED: flexure and water damping of the joints, applied by the harness (explicit, c*dt/I < 0.2)"
+  damping_source: "ASSUMED: flexure damping of the joints, applied by the harness (explicit, c*dt/I < 0.2); the water on the fingers is the finger_hydrodynamics switch (harness.model.finger_water), off as in the paper's simulation"

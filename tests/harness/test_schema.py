@@ -105,8 +105,9 @@ def test_profiles_change_the_sweep_and_the_hash():
     paper = load_experiment(EXPERIMENTS_DIR / "pvc_tube_grid.yaml", "paper")
     assert paper.sweep.grid.x_m.step == 0.005 and quick.sweep.grid.x_m.step == 0.02
     assert quick.content_hash() != paper.content_hash()
-    # 5 mm grid, x in [0, 0.14] mirrored (29 columns), y in [0, 0.12] (25 rows), 3 conditions.
-    assert len(expand(paper, engines=["mujoco"])) == 29 * 25 * 3
+    # 5 mm grid, x in [0, 0.18] mirrored (37 columns: the region reaches 14 cm, issue 9),
+    # y in [0, 0.12] (25 rows), 3 conditions.
+    assert len(expand(paper, engines=["mujoco"])) == 37 * 25 * 3
 
 
 def test_expansion_is_pure_and_ordered():
