@@ -9,13 +9,22 @@ engines: [mujoco, pybullet, dart]
 object: {shape: cylinder, diameter_m: 0.06, length_m: 0.1, mass_kg: 0.1, buoyancy: neutral, material: acrylic}
 conditions: [drag, drag_suction]
 timing: {timestep_s: 0.001, close_time_s: 1.0, hold_time_s: 0.5}
+# The grid reaches x = 18 cm (20 cm for the stronger pumps) and y = 12 cm: the PVC tube's
+# region reaches x = 14 cm near the palm, and a grid ending at a region's edge cuts it
+# (harness.scoring.truncation: its area and gain claims are then not scored).
 sweep:
   grid:
-    x_m: {start: 0.0, stop: 0.14, step: 0.01}
-    y_m: {start: 0.0, stop: 0.12, step: 0.01}
+    x_m: {start: 0.0, stop: 0.2, step: 0.01}
+    y_m: {start: 0.0, stop: 0.14, step: 0.01}
     mirror_x: true
   mass_kg: [0.1, 0.5, 1.0, 2.0, 5.0, 10.0]
   pump_scale: [1.0, 2.0, 5.0, 10.0]
+# DART's default Dantzig solver holds only 0.8-0.9 of the set mu with two contacts on a free
+# body (experiments/triangle_pinch.yaml); a grasp holds the object by many contacts, so the
+# grasp trials use NSGS, which gives the set mu, at about 8x the wall time of a DART trial
+# (docs/faithful_acquisition.md). Rerun with `solver: {}` to see the Dantzig numbers.
+solver:
+  dart: {lcp_solver: nsgs}
 claims:
   - pump_sweep.suction_gain_vs_pump_scale
   - pump_sweep.nonlinear_in_mass
@@ -25,11 +34,11 @@ tags: [paper, acquisition]
 profiles:
   quick:
     sweep:
-      grid: {x_m: {start: 0.0, stop: 0.12, step: 0.04}, y_m: {start: 0.0, stop: 0.08, step: 0.04}}
+      grid: {x_m: {start: 0.0, stop: 0.2, step: 0.04}, y_m: {start: 0.0, stop: 0.12, step: 0.04}}
       mass_kg: [0.1, 1.0, 10.0]
       pump_scale: [1.0, 5.0]
   ci:
     sweep:
-      grid: {x_m: {start: 0.0, stop: 0.12, step: 0.04}, y_m: {start: 0.0, stop: 0.08, step: 0.04}}
+      grid: {x_m: {start: 0.0, stop: 0.2, step: 0.04}, y_m: {start: 0.0, stop: 0.12, step: 0.04}}
       mass_kg: [1.0]
       pump_scale: [1.0, 5.0]

@@ -21,6 +21,10 @@ def build_engine(trial, scene: Scene):
 
 
 def suction_model(trial) -> SuctionModel:
-    """Eq. (5)'s law for a trial's `max_flow_m3s`, `max_force_n`, `pump_scale`, d1 and d2."""
+    """Eq. (5)'s law for a trial's `max_flow_m3s`, `max_force_n`, `pump_scale`, d1, d2 and rho.
+
+    `density_kgm3` is the medium's density rho of eqs. (2) and (6).
+    """
     pump = Pump(trial.max_flow_m3s, trial.max_force_n).scaled(trial.pump_scale)
-    return SuctionModel(pump, Orifice(trial.orifice_diameter_m, trial.pad_width_m))
+    orifice = Orifice(trial.orifice_diameter_m, trial.pad_width_m)
+    return SuctionModel(pump, orifice, density_kgm3=trial.density_kgm3)

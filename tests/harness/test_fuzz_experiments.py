@@ -193,7 +193,9 @@ def _shipped(name: str) -> str:
 
 UNRUNNABLE = {
     "prism_grasp": (
-        _shipped("pvc_tube_grid").replace("shape: cylinder", "shape: prism, side_length_m: 0.05"),
+        _shipped("pvc_tube_grid").replace(
+            "shape: cylinder, diameter_m: 0.048", "shape: prism, side_length_m: 0.05"
+        ),
         "<experiment>: an acquisition object must be one of cylinder, sphere, box, not a prism",
     ),
     "pinch_without_angles": (
@@ -220,7 +222,7 @@ UNRUNNABLE = {
     "too_many_trials": (
         _shipped("pvc_tube_grid").replace("mirror_x: true", "mirror_x: true\n  seeds: "
                                           + str(list(range(50)))),  # fmt: skip
-        "<experiment>: the sweep gives up to 326250 trials, more than the 50000",
+        "<experiment>: the sweep gives up to 416250 trials, more than the 50000",
     ),
 }
 

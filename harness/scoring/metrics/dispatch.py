@@ -12,7 +12,9 @@ from typing import Any
 
 import pandas as pd
 
+from suctionbench.harness.scoring import truncation
 from suctionbench.harness.scoring.metrics.acquisition import (
+    ACQUISITION_EXPERIMENTS,
     _grid_metrics,
     _mass_sweep_metrics,
     _pump_sweep_metrics,
@@ -141,6 +143,8 @@ def experiment_metrics(
     for engine in _engines(df):
         rows = df[df["engine"].astype(str) == engine]
         metrics = scorer(rows, params)
+        if name in ACQUISITION_EXPERIMENTS or _looks_like_acquisition(rows):
+            metrics = truncation.apply(name, rows, params, metrics)
         for metric, condition in pairs:
             try:
                 value = conditioned(rows, metric, condition)
