@@ -13,6 +13,7 @@ ENGINES: dict[str, str] = {
     "mujoco": "suctionbench.adapters.mujoco:MujocoAdapter",
     "pybullet": "suctionbench.adapters.pybullet:PybulletAdapter",
     "dart": "suctionbench.adapters.dart:DartAdapter",
+    "klampt": "suctionbench.adapters.klampt:KlamptAdapter",
 }
 
 

@@ -5,7 +5,7 @@ description: >
   without fingertip suction (drag on in both).
 paper: "Sec. IV-B, Figs. 8-9"
 kind: acquisition
-engines: [mujoco, pybullet, dart]
+engines: [mujoco, pybullet, dart, klampt]
 object: {shape: cylinder, diameter_m: 0.06, length_m: 0.1, mass_kg: 0.1, buoyancy: neutral, material: acrylic}
 conditions: [drag, drag_suction]
 timing: {timestep_s: 0.001, close_time_s: 1.0, hold_time_s: 0.5}

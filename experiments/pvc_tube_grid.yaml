@@ -5,7 +5,7 @@ description: >
   hydrodynamics, with drag, and with drag and fingertip suction; the 12 and 30 degree rays.
 paper: "Sec. IV-A, Figs. 6-7"
 kind: acquisition
-engines: [mujoco, pybullet, dart]
+engines: [mujoco, pybullet, dart, klampt]
 object: {shape: cylinder, diameter_m: 0.048, length_m: 0.1, mass_kg: 0.110, buoyancy: neutral, material: acrylic}
 conditions: [no_hydro, drag, drag_suction]
 timing: {timestep_s: 0.001, close_time_s: 1.0, hold_time_s: 0.5}

@@ -7,7 +7,7 @@ description: >
   engine's contact force would mix into the measured force; F(0) = F_max is scored from eq. 5.
 paper: "Sec. III-B, Fig. 5, eqs. 2-6"
 kind: suction_curve
-engines: [mujoco, pybullet, dart]
+engines: [mujoco, pybullet, dart, klampt]
 conditions: []
 sweep:
   gap_m: {start: 0.0002, stop: 0.01, step: 0.0005}

@@ -6,7 +6,7 @@ description: >
   reached, with and without suction, with Table I's static or dynamic mu (acrylic, water).
 paper: "Sec. V-B, Figs. 13-15"
 kind: pinch
-engines: [mujoco, pybullet, dart]
+engines: [mujoco, pybullet, dart, klampt]
 object: {shape: prism, side_length_m: 0.06, length_m: 0.03, mass_kg: 0.03, buoyancy: neutral, material: acrylic}
 conditions: [no_suction, suction]
 timing: {timestep_s: 0.001, normal_force_n: 1.0, ramp_rate_ns: 2.0, max_squeeze_n: 5.5}

@@ -7,7 +7,7 @@ description: >
   fingertip suction, on a 2 cm grid.
 paper: "not in the paper: an example of a user experiment"
 kind: acquisition
-engines: [mujoco, pybullet, dart]
+engines: [mujoco, pybullet, dart, klampt]
 object: {shape: sphere, diameter_m: 0.05, mass_kg: 0.04, buoyancy: neutral, material: acrylic}
 conditions: [drag, drag_suction]
 timing: {timestep_s: 0.001, close_time_s: 1.0, hold_time_s: 0.5}
