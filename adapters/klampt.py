@@ -61,9 +61,11 @@ Defaults (`DEFAULT_SOLVER`), one line each:
 
 from __future__ import annotations
 
+import base64
 import ctypes
 import math
 import os
+import struct
 import sys
 import xml.etree.ElementTree as ET
 from contextlib import contextmanager
@@ -82,6 +84,7 @@ _MAX_SPIN_RADS = 1e4
 PAIR_FRICTION_FACTOR = 0.707
 """Klamp't's pair μ = 0.707 · 2 / (1/μa + 1/μb) (the μ column of `getContacts` reads it)."""
 _OFF = "1e300"
+_MARKER = 1.2345678912345678e-300  # a placeholder ω component, found in the serialised state
 _LOG_LEVEL = "FATAL"
 _LIBC = ctypes.CDLL(None)
 
@@ -429,16 +432,46 @@ class KlamptAdapter:
         return state
 
     def _restore(self, state: dict[str, Any]) -> None:
-        """Write a state into the WorldModel and rebuild the Simulator from it."""
+        """Write a state into the WorldModel and rebuild the Simulator from it.
+
+        A new Simulator reads the robot's velocity from the RobotModel but starts every object
+        at rest: their twists are set on the ODE bodies afterwards.
+        """
         if self._robot is not None:
             q, qd = state[_HAND]
             self._robot.setConfig(list(q))
             self._robot.setVelocity(list(qd))
-        for name, (r9, t, w, v) in ((n, s) for n, s in state.items() if n != _HAND):
+        objects = [(n, s) for n, s in state.items() if n != _HAND]
+        for name, (r9, t, w, v) in objects:
             obj = self._objects[name]
             obj.setTransform(list(r9), list(t))
             obj.setVelocity(list(w), list(v))
         self._make_sim()
+        for name, (_, _, w, v) in objects:
+            if any(w) or any(v):
+                self._set_velocity(self._bodies[name], w, v)
+
+    def _set_velocity(self, body, w, v) -> None:
+        """Set an ODE body's twist; `SimBody.setVelocity` sets ω = (w_y, w_y, w_z).
+
+        When ω_x != ω_y, ω is written into the Simulator's serialised state instead: set with a
+        marker value, found (once) in `getState()`, replaced, and read back by `setState()`.
+        """
+        w = [float(x) for x in w]
+        v = [float(x) for x in v]
+        if w[0] == w[1]:
+            body.setVelocity(w, v)
+            return
+        body.setVelocity([_MARKER, _MARKER, w[2]], v)
+        raw = bytearray(base64.b64decode(self._sim.getState()))
+        key = struct.pack("<3d", _MARKER, _MARKER, w[2])
+        at = raw.find(key)
+        if at < 0 or raw.find(key, at + 1) >= 0:
+            raise RuntimeError("Klamp't state layout not understood: cannot set ω")
+        raw[at : at + len(key)] = struct.pack("<3d", *w)
+        self._sim.setState(base64.b64encode(bytes(raw)).decode())
+        if list(body.getVelocity()[0]) != w:
+            raise RuntimeError(f"Klamp't did not take ω = {w}")
 
     def reset(self) -> None:
         """Return to the state right after `build` (time 0, the scene's friction)."""

@@ -7,9 +7,10 @@ own switch), once bare (`adapter.step()` replaying the joint torques the first p
 and the forces it applied, so the engine sees exactly the same inputs and follows the same
 trajectory). Reported: microseconds per step and their ratio.
 
-    .venv/bin/python bench/step_overhead.py [--json] [--engines mujoco,pybullet,dart]
+    .venv/bin/python bench/step_overhead.py [--json] [--engines mujoco,pybullet,dart,klampt]
 
-Targets (issue 3): ratio <= 2.0 for MuJoCo, <= 1.5 for PyBullet and DART.
+Targets (issue 3): ratio <= 2.0 for MuJoCo, <= 1.5 for PyBullet and DART. Klamp't (issue 11)
+has no target: its step in contact costs 1-4 ms, so the harness's share is small.
 """
 
 from __future__ import annotations

@@ -79,7 +79,12 @@ FIGURES: tuple[tuple[str, str, str], ...] = (
 """(key, file name under ``figures/``, caption) of every figure the report writes."""
 
 _DPI = 90
-_ENGINE_COLORS = {"mujoco": "tab:blue", "pybullet": "tab:orange", "dart": "tab:green"}
+_ENGINE_COLORS = {
+    "mujoco": "tab:blue",
+    "pybullet": "tab:orange",
+    "dart": "tab:green",
+    "klampt": "tab:red",
+}
 _OUTCOME_COLORS = (
     ("power_grasp", "#1f5fbf"),
     ("two_finger_grasp", "#d62728"),
@@ -857,6 +862,27 @@ def _why(engine: str, s: Mapping[str, Any]) -> str:
             f"DART: rigid contacts as a boxed LCP ({solver or 'defaults'}); friction {cone}, "
             f"so with a pyramid the breakaway force depends on the push direction; "
             f"penetration corrected by velocity bias."
+        )
+    if engine == "klampt":
+        padding = s.get("collision_padding_m")
+        layer = "padding"
+        if isinstance(padding, int | float):
+            layer = f"padding {padding * 1e3:g} mm per body"
+        shrink = (
+            "meshes inset by the padding (preshrink), so padded surfaces are the true ones"
+            if s.get("preshrink")
+            else "no preshrink, so bodies rest padding(a) + padding(b) apart"
+        )
+        solver = _settings_text(
+            s,
+            ("max_contacts", "max contacts"),
+            ("error_reduction_parameter", "ERP"),
+            ("adaptive_time_stepping", "adaptive stepping"),
+        )
+        return (
+            f"Klamp't (the paper's engine): rigid contacts in ODE's dense LCP where padded "
+            f"meshes meet ({layer}; {shrink}); friction 0.707 x harmonic mean of the bodies' "
+            f"μ, solved so each pair gets its μ, on a pyramid ({solver or 'defaults'})."
         )
     return f"{engine}: settings {dict(s)}."
 

@@ -309,7 +309,8 @@ def run_acquisition(trial: AcquisitionTrial, recorder=None) -> TrialResult:
         diverged = True
         message = f"engine failure at step {step}: {exc}"
     final = adapter.body_state("object")
-    speed = float(np.linalg.norm(final.linear_velocity_ms))
+    with np.errstate(over="ignore", invalid="ignore"):  # a blown-up state is an outcome
+        speed = float(np.linalg.norm(final.linear_velocity_ms))
     if not np.all(np.isfinite(final.position_m)):
         diverged = True
     outcome = classify(diverged, speed < _REST_SPEED_MS, touching, palm, ever_touched)

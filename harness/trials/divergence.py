@@ -21,4 +21,5 @@ def blew_up(adapter, state, start_m: np.ndarray) -> bool:
     p = np.asarray(state.position_m) - start_m
     if not (np.all(np.isfinite(v)) and np.all(np.isfinite(p))):
         return True
-    return bool(v @ v > RUNAWAY_SPEED_MS**2 or p @ p > RUNAWAY_DISTANCE_M**2)
+    with np.errstate(over="ignore"):  # a speed of 1e160 m/s squares to inf: a runaway
+        return bool(v @ v > RUNAWAY_SPEED_MS**2 or p @ p > RUNAWAY_DISTANCE_M**2)

@@ -1,6 +1,9 @@
 """The contract every engine adapter passes, generated from the one registry (`ENGINES`).
 
 Engine-specific checks (creep, friction bookkeeping, speed) live beside each adapter's tests.
+`ENGINE_EXPECTATIONS` holds, per engine, the tolerances of a physics that differs and the
+expected failures (strict xfail, with the measured number and the physical reason) of every
+engine-parametrised test in the suite; `tests/conftest.py` applies the xfails by test id.
 """
 
 from __future__ import annotations
@@ -20,6 +23,45 @@ from suctionbench.harness.physics import SuctionModel, suction_force
 from suctionbench.harness.trials.acquisition import AcquisitionTrial, run_acquisition
 
 ENGINE_NAMES = tuple(ENGINES)
+
+# Klamp't 0.10.1 at its adapter defaults (padding 2.5 mm, preshrink, maxContacts 20), dt 1 ms.
+# Keys are test ids (`name[params]`), anywhere in the suite; "xfail" entries are strict.
+ENGINE_EXPECTATIONS: dict[str, dict[str, dict]] = {
+    "klampt": {
+        "test_box_with_pair_mu_half_breaks_away_at_half_the_normal_force[klampt]": {
+            "xfail": "breaks away (0.1 mm) at F/N = 0.403 for μ 0.5: the mesh-mesh contact set "
+            "flickers (7-11 points, up to maxContacts 20) and the box creeps from 0.8 μ",
+        },
+        "test_acrylic_in_water_reproduces_table_i[klampt]": {
+            "xfail": "breakaway 0.021 (Table I 0.34), sliding 0.150 (0.20): the 7 g pad's contact "
+            "set flickers and its speed rings past the 1 mm/s slip threshold at F_t = 0.02 N",
+        },
+        **{
+            f"test_every_table_i_cell[klampt-{cell}]": {
+                "xfail": f"breakaway {b} (set μ_s {mu}): the 7 g pad rings past the 1 mm/s slip "
+                "threshold at F_t = 0.02 N (flickering mesh-mesh contacts)",
+            }
+            for cell, b, mu in (
+                ("acrylic-air", 0.024, 0.51),
+                ("acrylic-water", 0.021, 0.34),
+                ("acrylic-suction", 0.024, 0.40),
+                ("sandpaper-air", 0.024, 0.85),
+                ("sandpaper-water", 0.024, 0.76),
+                ("sandpaper-suction", 0.024, 1.16),
+            )
+        },
+        "test_below_the_critical_angle_the_pinch_holds_at_full_squeeze[klampt]": {
+            "xfail": "ejected at F_a = 1.288 N (eq. 7: holds to 5.5 N at 8 deg, μ 0.20): the "
+            "pads' mesh-mesh contacts creep below μ",
+        },
+        "test_with_suction_25_deg_holds_up_to_eq_7[klampt-pads]": {
+            "xfail": "ejected during the initial 1 N hold (eq. 7: 1.168 N): contacts creep below μ",
+        },
+        "test_with_suction_25_deg_holds_up_to_eq_7[klampt-ground]": {
+            "xfail": "ejected at F_a = 1.832 N (eq. 7: 2.368 N): contacts creep below μ",
+        },
+    },
+}
 
 
 @pytest.fixture(scope="module")
