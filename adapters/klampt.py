@@ -2,70 +2,70 @@
 
 The paper's simulations ran in SimGrasp on Klamp't's ODE-based simulator (Sec. I, ref. [23]).
 Quirks corrected, one line each, at the conversion that handles them (ENGINE_NOTES, Klamp't):
-    * fixed base, virtual orifice links, no `<dynamics>`: the URDF copy `adapters.klampt_urdf`
-      makes (a `world` root link welded to the palm; orifice inertials folded into the pads);
-    * boxes and cylinders become closed triangle meshes (`klampt_urdf.body_mesh`): Klamp't has no
-      cylinder primitive and its box primitive gets no or rocking contacts; spheres stay;
-    * a fixed body is a terrain (Klamp't terrains never move), made rigid (kStiffness and
-      kDamping inf; Klamp't's default terrain contact is an 8e5 N/m spring);
-    * names: Klamp't keeps link names only; drivers are named after their child link, configs
-      are per link (17 entries), torques per driver (12): every URDF joint is mapped by name to
-      its child link's config index and to that link's driver;
+    * fixed base, virtual orifice links, no `<dynamics>`: the URDF copy of `klampt_model`
+      (a `world` root link welded to the palm; orifice inertials folded into the pads);
+    * boxes, cylinders and prisms become closed triangle meshes (`klampt_model.body_mesh`):
+      Klamp't has no cylinder primitive and its box primitive gets no or rocking contacts;
+    * a fixed body is a terrain (terrains never move), made rigid (kStiffness, kDamping inf;
+      Klamp't's default terrain contact is an 8e5 N/m spring) and unpadded (Klamp't's 0);
+    * names: drivers are named after their child link, configs are per link (17), torques per
+      driver (12): each URDF joint is mapped by name to its child link's index and driver;
     * the default drivers are PID loops (kP 100, kD 10) holding the start pose, unstable on
       these light links: replaced by pure torque control (`setTorque`, zero at build);
-    * a torque command persists until replaced: zeros are sent before a step that got no new
-      command (the Protocol's torques last one step); Klamp't clamps them to the URDF effort;
-    * gravity is global in Klamp't (the hand's links included) and the hand and buoyant bodies
-      are weightless: world gravity 0, and each non-buoyant free body gets m·g at its COM by
-      `applyWrench` every step (exact; the neutrally buoyant tube costs nothing);
-    * `applyForceAtPoint` and `applyWrench` are hooks that last one `simulate()` call (applied on
-      each of its substeps): every force is set again each step; a force on a virtual link goes
-      to its physical parent;
-    * friction combines as 0.707 × the harmonic mean of the two bodies' μ ("pyramid
-      correction"): the bodies' μ are solved (linear in 1/μ) so that every pair gets the
-      harness's μ; ODE's friction pyramid (`dContactApprox1`) then breaks away at μ along its two
-      tangent axes and at √2 μ between them;
-    * restitution 0 on every body (Klamp't: links and terrains 0.1, objects 0);
-    * the instability correction (all velocities scaled down when the "kinetic energy" m·v²
-      jumps) is off: its thresholds are set to 1e300 ("inf" is silently not parsed);
+    * a torque command persists until replaced: zeros are sent before a step that got none
+      (the Protocol's torques last one step); Klamp't clamps them to the URDF effort;
+    * gravity is global (the hand's links included) and the hand and buoyant bodies are
+      weightless: world gravity 0, and each non-buoyant free body gets m·g at its COM by
+      `applyWrench` every step (exact; a buoyant tube costs nothing);
+    * `applyForceAtPoint`/`applyWrench` are hooks for one `simulate()` call (on each substep):
+      forces are set again every step; a force on a virtual link goes to its parent;
+    * friction combines as 0.707 × the harmonic mean of the two bodies' μ: the bodies' μ are
+      solved (`klampt_model.solve_body_mu`) so that every pair gets the harness's μ; ODE's
+      pyramid (`dContactApprox1`) then breaks away at μ along its axes, √2 μ between them;
+    * restitution 0 on every body (Klamp't: links and terrains 0.1);
+    * the instability correction (velocities scaled down when m·v² jumps) is off: thresholds
+      1e300 ("inf" is silently not parsed);
     * a process-global C++ RNG is drawn in contact processing: `klampt.set_random_seed` before
       the first step of each episode (after build, reset or a state change) makes a trial
       bit-identical whatever ran before it in the process;
-    * console: Klamp't's INFO log is off (`set_log_level("WARN")`) and the printf lines of
-      loading and preshrink go to /dev/null at the file-descriptor level (`_quiet`);
-    * no API writes a state into a running Simulator (`SimBody.setVelocity` sets
-      ω = (w_y, w_y, w_z)): `set_joint_state`, `set_body_state` and `reset` write the WorldModel
-      and rebuild the Simulator from it (~0.3 ms), which also restarts its contact history;
-    * contact normals of `getContacts` point into a for link-object pairs but along the force on
-      a for terrain pairs: each is oriented along the force on b (from a to b); the normal force
-      is |f·n|; a virtual link has no ODE body, so poses of orifices compose the distal link's
-      ODE body pose with the fixed joint (Klamp't's own ODE pose, not the FK of joint angles).
+    * console: Klamp't logs to stdout (it would corrupt `--json`): log level FATAL (its
+      warnings and errors are read from `getStatus()` instead, `diverged()`), and the printf
+      lines of loading and preshrink go to /dev/null at the file-descriptor level (`_quiet`);
+    * no API writes a state into a running Simulator: `set_joint_state`, `set_body_state` and
+      `reset` write the WorldModel and rebuild the Simulator (~0.3 ms, contact history
+      restarts); a new Simulator starts objects at rest and `SimBody.setVelocity` sets
+      ω = (w_y, w_y, w_z), so a twist with ω_x != ω_y goes through the serialised state;
+    * `getContacts` normals point into a for link-object pairs, along the force on a for
+      terrain pairs: each is oriented along the force on b (a to b); normal force |f·n|;
+    * a virtual link has no ODE body: an orifice pose is its pad's ODE pose times the fixed
+      joint (the simulated body, not the FK of the joint angles: they differ by <= 53 µm).
 
 Defaults (`DEFAULT_SOLVER`), one line each:
-    * `collision_padding_m` 0.0025: Klamp't's default on links and rigid objects (terrains keep
-      0). Contacts act where the padded shapes meet, so bodies rest padding(a) + padding(b)
-      apart: a fingertip rests 5 mm from the object, where eq. (5) gives ~0.07 N, not F_max.
-      That boundary layer is what SimGrasp simulated; it is a recorded setting, and the
-      harness's suction gap stays the analytic distance between the true surfaces
-      (`harness.model.water`), the same in every engine;
-    * `preshrink` False: True shrinks each link and object mesh by its padding
-      (`setCollisionPreshrink`), so the padded surfaces are the true ones (resting gap 0);
+    * `collision_padding_m` 0.0025: Klamp't's default on links and rigid objects. Contacts act
+      where the padded shapes meet: without preshrink, bodies rest padding(a) + padding(b)
+      apart (a fingertip 5 mm from the object, where eq. (5) gives ~0.07 N, not F_max), and
+      bodies the scene places touching (the tube on the palm, the pad on its plate) start
+      5 mm deep in the layer and are thrown apart at ~0.95 × depth / dt (the centred tube at
+      4.7 m/s: `missed`). The harness's suction gap stays the analytic distance between the
+      true surfaces (`harness.model.water`), the same in every engine;
+    * `preshrink` True: the padded surfaces are the true ones (`klampt_model`: link boxes by
+      Klamp't's `setCollisionPreshrink`, object meshes inset by the padding), so the scenes
+      mean what they say and the orifice can seal; False is Klamp't's shipping default, kept
+      as the boundary-layer setting (docs/engine_findings.md);
     * `adaptive_time_stepping` False: Klamp't's default re-simulates the *previous* step at the
       start of a call when a contact margin halved, replacing a state the harness already
       computed its forces from; off, the reported states are the trajectory (same cost);
-    * `max_contacts` 20, `error_reduction_parameter` 0.95: Klamp't's defaults (robot contacts
-      per step after k-means clustering; ERP of contacts and joints);
+    * `max_contacts` 20, `error_reduction_parameter` 0.95: Klamp't's defaults (contacts per
+      step after k-means clustering, per object pair and summed over the robot; ERP);
     * `random_seed` 0: the seed set before each episode;
     * the time step is the scene's, one ODE step per `simulate(dt)` (`setSimStep(dt)`).
 """
 
 from __future__ import annotations
 
-import base64
 import ctypes
 import math
 import os
-import struct
 import sys
 import xml.etree.ElementTree as ET
 from contextlib import contextmanager
@@ -74,17 +74,23 @@ from typing import Any, ClassVar
 import klampt
 import numpy as np
 
-from suctionbench.adapters.klampt_urdf import MIN_CORE_M, body_mesh, klampt_urdf
+from suctionbench.adapters.klampt_model import (
+    MIN_CORE_M,
+    PAIR_FRICTION_FACTOR,
+    body_mesh,
+    colmajor,
+    klampt_urdf,
+    quat_from_colmajor,
+    set_twist,
+    solve_body_mu,
+)
 from suctionbench.harness.model.geometry import quat_to_matrix
 from suctionbench.harness.model.scene import BodySpec, BodyState, Capabilities, Contact, Scene
 
 _HAND = "hand"
 _MAX_SPEED_MS = 100.0
 _MAX_SPIN_RADS = 1e4
-PAIR_FRICTION_FACTOR = 0.707
-"""Klamp't's pair μ = 0.707 · 2 / (1/μa + 1/μb) (the μ column of `getContacts` reads it)."""
 _OFF = "1e300"
-_MARKER = 1.2345678912345678e-300  # a placeholder ω component, found in the serialised state
 _LOG_LEVEL = "FATAL"
 _LIBC = ctypes.CDLL(None)
 
@@ -107,32 +113,6 @@ def _quiet():
         os.dup2(saved[1], 2)
         for fd in (*saved, devnull):
             os.close(fd)
-
-
-def _colmajor(rotation: np.ndarray) -> list[float]:
-    """A rotation matrix as Klamp't's so3 element (9 floats, column-major)."""
-    return np.asarray(rotation, dtype=float).T.reshape(9).tolist()
-
-
-def _quat(r9) -> np.ndarray:
-    """Unit quaternion (w, x, y, z), w >= 0, of a column-major so3 element (Shepperd)."""
-    r00, r10, r20, r01, r11, r21, r02, r12, r22 = r9
-    trace = r00 + r11 + r22
-    if trace > 0.0:
-        s = 2.0 * math.sqrt(1.0 + trace)
-        q = (0.25 * s, (r21 - r12) / s, (r02 - r20) / s, (r10 - r01) / s)
-    elif r00 > r11 and r00 > r22:
-        s = 2.0 * math.sqrt(1.0 + r00 - r11 - r22)
-        q = ((r21 - r12) / s, 0.25 * s, (r01 + r10) / s, (r02 + r20) / s)
-    elif r11 > r22:
-        s = 2.0 * math.sqrt(1.0 + r11 - r00 - r22)
-        q = ((r02 - r20) / s, (r01 + r10) / s, 0.25 * s, (r12 + r21) / s)
-    else:
-        s = 2.0 * math.sqrt(1.0 + r22 - r00 - r11)
-        q = ((r10 - r01) / s, (r02 + r20) / s, (r12 + r21) / s, 0.25 * s)
-    w, x, y, z = q
-    n = math.sqrt(w * w + x * x + y * y + z * z) * (1.0 if w >= 0.0 else -1.0)
-    return np.array((w / n, x / n, y / n, z / n))
 
 
 class KlamptAdapter:
@@ -169,7 +149,7 @@ class KlamptAdapter:
         names = [b.name for b in scene.bodies]
         if len(set(names)) != len(names) or _HAND in names:
             raise ValueError(f"body names must be unique and not {_HAND!r}: {names}")
-        klampt.set_log_level(_LOG_LEVEL)  # INFO lines ("ODESimulator: rolling back ...") off
+        klampt.set_log_level(_LOG_LEVEL)  # Klamp't logs to stdout
         self._scene = scene
         self._inset_m = (
             float(self._solver["collision_padding_m"]) if self._solver["preshrink"] else 0.0
@@ -260,9 +240,9 @@ class KlamptAdapter:
             mesh.setIndices(tris)
             geometry.setTriangleMesh(mesh)
         if body.fixed:
-            geometry.transform(_colmajor(rot), list(body.position_m))
+            geometry.transform(colmajor(rot), list(body.position_m))
         else:
-            entity.setTransform(_colmajor(rot), list(body.position_m))
+            entity.setTransform(colmajor(rot), list(body.position_m))
             entity.setVelocity([0.0, 0.0, 0.0], [0.0, 0.0, 0.0])
 
     def _make_sim(self) -> None:
@@ -352,38 +332,8 @@ class KlamptAdapter:
         return ([_HAND] if self._robot is not None else []) + [b.name for b in self._scene.bodies]
 
     def _solve_friction(self) -> dict[str, float]:
-        """Per-body μ whose combination 0.707 · 2/(1/μa + 1/μb) is every pair's μ.
-
-        Linear in u = 1/μ: u_a + u_b = 2 · 0.707 / μ_ab for every pair that can touch (two
-        fixed bodies never do), solved by least squares (the minimum-norm solution gives two
-        bodies the same μ). A table no positive per-body values reproduce is a `ValueError`.
-        """
-        ents = self._entities()
-        if len(ents) == 1:
-            return {ents[0]: 1.0}
         fixed = {b.name for b in self._scene.bodies if b.fixed}
-        pairs = [
-            (a, b)
-            for i, a in enumerate(ents)
-            for b in ents[i + 1 :]
-            if not (a in fixed and b in fixed)
-        ]
-        mu = np.array([self._pair_mu.get(frozenset(p), 1.0) for p in pairs])
-        if not np.all(mu > 0.0):
-            raise ValueError(f"Klamp't's harmonic-mean friction needs every pair μ > 0: {pairs}")
-        col = {n: k for k, n in enumerate(ents)}
-        a_mat = np.zeros((len(pairs), len(ents)))
-        for k, (a, b) in enumerate(pairs):
-            a_mat[k, col[a]] = a_mat[k, col[b]] = 1.0
-        rhs = 2.0 * PAIR_FRICTION_FACTOR / mu
-        u = np.linalg.lstsq(a_mat, rhs, rcond=None)[0]
-        if not (np.all(u > 0.0) and np.allclose(a_mat @ u, rhs, rtol=1e-12, atol=0.0)):
-            table = {f"{a}-{b}": float(m) for (a, b), m in zip(pairs, mu, strict=True)}
-            raise ValueError(
-                f"Klamp't combines per-body friction by a harmonic mean: no per-body μ "
-                f"reproduces the pair table {table}"
-            )
-        return {n: float(1.0 / u[col[n]]) for n in ents}
+        return solve_body_mu(self._entities(), fixed, self._pair_mu)
 
     def _apply_friction(self) -> None:
         for entity, bodies in self._surfaces.items():
@@ -449,29 +399,7 @@ class KlamptAdapter:
         self._make_sim()
         for name, (_, _, w, v) in objects:
             if any(w) or any(v):
-                self._set_velocity(self._bodies[name], w, v)
-
-    def _set_velocity(self, body, w, v) -> None:
-        """Set an ODE body's twist; `SimBody.setVelocity` sets ω = (w_y, w_y, w_z).
-
-        When ω_x != ω_y, ω is written into the Simulator's serialised state instead: set with a
-        marker value, found (once) in `getState()`, replaced, and read back by `setState()`.
-        """
-        w = [float(x) for x in w]
-        v = [float(x) for x in v]
-        if w[0] == w[1]:
-            body.setVelocity(w, v)
-            return
-        body.setVelocity([_MARKER, _MARKER, w[2]], v)
-        raw = bytearray(base64.b64decode(self._sim.getState()))
-        key = struct.pack("<3d", _MARKER, _MARKER, w[2])
-        at = raw.find(key)
-        if at < 0 or raw.find(key, at + 1) >= 0:
-            raise RuntimeError("Klamp't state layout not understood: cannot set ω")
-        raw[at : at + len(key)] = struct.pack("<3d", *w)
-        self._sim.setState(base64.b64encode(bytes(raw)).decode())
-        if list(body.getVelocity()[0]) != w:
-            raise RuntimeError(f"Klamp't did not take ω = {w}")
+                set_twist(self._sim, self._bodies[name], w, v)
 
     def reset(self) -> None:
         """Return to the state right after `build` (time 0, the scene's friction)."""
@@ -602,13 +530,16 @@ class KlamptAdapter:
         if name in self._terrains:
             _, position, rot = self._terrains[name]
             return BodyState(
-                position.copy(), np.asarray(_quat(_colmajor(rot))), np.zeros(3), np.zeros(3)
+                position.copy(),
+                np.asarray(quat_from_colmajor(colmajor(rot))),
+                np.zeros(3),
+                np.zeros(3),
             )
         if body is None or name not in self._objects:
             raise KeyError(f"no body {name!r}; bodies: {[b.name for b in self._scene.bodies]}")
         r9, t = body.getObjectTransform()
         w, v = body.getObjectVelocity()
-        return BodyState(np.array(t), _quat(r9), np.array(v), np.array(w))
+        return BodyState(np.array(t), quat_from_colmajor(r9), np.array(v), np.array(w))
 
     def set_body_state(self, name: str, state: BodyState) -> None:
         """Teleport a free body (pose and twist); rebuilds the Simulator."""
@@ -619,7 +550,7 @@ class KlamptAdapter:
         current = self._world_state()
         rot = quat_to_matrix(np.asarray(state.quat_wxyz, dtype=float))
         current[name] = (
-            _colmajor(rot),
+            colmajor(rot),
             np.asarray(state.position_m, dtype=float).tolist(),
             np.asarray(state.angular_velocity_rads, dtype=float).tolist(),
             np.asarray(state.linear_velocity_ms, dtype=float).tolist(),

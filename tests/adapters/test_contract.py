@@ -50,6 +50,11 @@ ENGINE_EXPECTATIONS: dict[str, dict[str, dict]] = {
                 ("sandpaper-suction", 0.024, 1.16),
             )
         },
+        "test_centred_tube_is_grasped_and_one_30cm_away_is_missed[klampt]": {
+            "xfail": "pushed_away: the tube ends in the palm, held by all four fingers, but "
+            "moving at 0.128 m/s: contact-set flicker kicks a held tube to 0.2 m/s in 1.2 % of "
+            "the hold's steps, and the last step is one (the tube at y 0 is grasped)",
+        },
         "test_below_the_critical_angle_the_pinch_holds_at_full_squeeze[klampt]": {
             "xfail": "ejected at F_a = 1.288 N (eq. 7: holds to 5.5 N at 8 deg, μ 0.20): the "
             "pads' mesh-mesh contacts creep below μ",

@@ -30,8 +30,12 @@ import pytest
 
 pytest.importorskip("klampt")
 
-from suctionbench.adapters.klampt import PAIR_FRICTION_FACTOR, KlamptAdapter  # noqa: E402
-from suctionbench.adapters.klampt_urdf import body_mesh, klampt_urdf  # noqa: E402
+from suctionbench.adapters.klampt import KlamptAdapter  # noqa: E402
+from suctionbench.adapters.klampt_model import (  # noqa: E402
+    PAIR_FRICTION_FACTOR,
+    body_mesh,
+    klampt_urdf,
+)
 from suctionbench.harness.model.geometry import (  # noqa: E402
     make_body,
     matrix_to_quat,

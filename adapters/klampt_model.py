@@ -1,4 +1,6 @@
-"""The hand URDF and the body meshes as Klamp't needs them; plain XML and numpy, no engine import.
+"""Klamp't's model conversions, with no engine import: the hand URDF copy, the body meshes, the
+per-body friction of Klamp't's combination rule, rotations in its column-major form, and a
+twist written through its serialised state.
 
 Klamp't (0.10.1) reads the URDF the other engines read, with three differences corrected here,
 once, into a cached copy beside the compiled hand (`<stem>.klampt-<hash>.urdf`):
@@ -29,9 +31,11 @@ the suction curve) is then proud of its true surface by the difference (0.1 mm t
 
 from __future__ import annotations
 
+import base64
 import hashlib
 import math
 import os
+import struct
 import tempfile
 import xml.etree.ElementTree as ET
 from pathlib import Path
@@ -46,6 +50,8 @@ CYLINDER_SIDES = 32
 MIN_CORE_M = 1e-4
 """Smallest half extent of an inset mesh: a 5 mm plate inset by 2.5 mm keeps a 0.2 mm core."""
 _CONVERTER_VERSION = b"klampt-urdf-1"
+PAIR_FRICTION_FACTOR = 0.707
+"""Klamp't's pair μ = 0.707 · 2 / (1/μa + 1/μb) (the μ column of `getContacts` reads it)."""
 
 
 def _floats(text: str | None, n: int = 3) -> np.ndarray:
@@ -259,3 +265,91 @@ def body_mesh(body: BodySpec, inset_m: float = 0.0) -> tuple[np.ndarray, np.ndar
         all_tris.append(tris + offset)
         offset += len(verts)
     return np.concatenate(all_verts), np.concatenate(all_tris).astype(np.int32)
+
+
+def solve_body_mu(
+    entities: list[str], fixed: set[str], pair_mu: dict[frozenset, float]
+) -> dict[str, float]:
+    """Per-body μ whose combination 0.707 · 2/(1/μa + 1/μb) is every pair's μ.
+
+    Linear in u = 1/μ: u_a + u_b = 2 · 0.707 / μ_ab for every pair that can touch (two fixed
+    bodies never do; an unlisted pair has μ 1), solved by least squares (the minimum-norm
+    solution gives two bodies the same μ). A table no positive per-body values reproduce is a
+    `ValueError`.
+    """
+    if len(entities) == 1:
+        return {entities[0]: 1.0}
+    pairs = [
+        (a, b)
+        for i, a in enumerate(entities)
+        for b in entities[i + 1 :]
+        if not (a in fixed and b in fixed)
+    ]
+    mu = np.array([pair_mu.get(frozenset(p), 1.0) for p in pairs])
+    if not np.all(mu > 0.0):
+        raise ValueError(f"Klamp't's harmonic-mean friction needs every pair μ > 0: {pairs}")
+    col = {n: k for k, n in enumerate(entities)}
+    a_mat = np.zeros((len(pairs), len(entities)))
+    for k, (a, b) in enumerate(pairs):
+        a_mat[k, col[a]] = a_mat[k, col[b]] = 1.0
+    rhs = 2.0 * PAIR_FRICTION_FACTOR / mu
+    u = np.linalg.lstsq(a_mat, rhs, rcond=None)[0]
+    if not (np.all(u > 0.0) and np.allclose(a_mat @ u, rhs, rtol=1e-12, atol=0.0)):
+        table = {f"{a}-{b}": float(m) for (a, b), m in zip(pairs, mu, strict=True)}
+        raise ValueError(
+            "Klamp't combines per-body friction by a harmonic mean: no per-body μ "
+            f"reproduces the pair table {table}"
+        )
+    return {n: float(1.0 / u[col[n]]) for n in entities}
+
+
+def colmajor(rotation: np.ndarray) -> list[float]:
+    """A rotation matrix as Klamp't's so3 element (9 floats, column-major)."""
+    return np.asarray(rotation, dtype=float).T.reshape(9).tolist()
+
+
+def quat_from_colmajor(r9) -> np.ndarray:
+    """Unit quaternion (w, x, y, z), w >= 0, of a column-major so3 element (Shepperd)."""
+    r00, r10, r20, r01, r11, r21, r02, r12, r22 = r9
+    trace = r00 + r11 + r22
+    if trace > 0.0:
+        s = 2.0 * math.sqrt(1.0 + trace)
+        q = (0.25 * s, (r21 - r12) / s, (r02 - r20) / s, (r10 - r01) / s)
+    elif r00 > r11 and r00 > r22:
+        s = 2.0 * math.sqrt(1.0 + r00 - r11 - r22)
+        q = ((r21 - r12) / s, 0.25 * s, (r01 + r10) / s, (r02 + r20) / s)
+    elif r11 > r22:
+        s = 2.0 * math.sqrt(1.0 + r11 - r00 - r22)
+        q = ((r02 - r20) / s, (r01 + r10) / s, 0.25 * s, (r12 + r21) / s)
+    else:
+        s = 2.0 * math.sqrt(1.0 + r22 - r00 - r11)
+        q = ((r10 - r01) / s, (r02 + r20) / s, (r12 + r21) / s, 0.25 * s)
+    w, x, y, z = q
+    n = math.sqrt(w * w + x * x + y * y + z * z) * (1.0 if w >= 0.0 else -1.0)
+    return np.array((w / n, x / n, y / n, z / n))
+
+
+_MARKER = 1.2345678912345678e-300  # a placeholder ω component, found in the serialised state
+
+
+def set_twist(sim, body, w, v) -> None:
+    """Set a Simulator body's twist; `SimBody.setVelocity` sets ω = (w_y, w_y, w_z).
+
+    When ω_x != ω_y, ω is written into the Simulator's serialised state instead: set with a
+    marker value, found (once) in `getState()`, replaced, and read back by `setState()`.
+    """
+    w = [float(x) for x in w]
+    v = [float(x) for x in v]
+    if w[0] == w[1]:
+        body.setVelocity(w, v)
+        return
+    body.setVelocity([_MARKER, _MARKER, w[2]], v)
+    raw = bytearray(base64.b64decode(sim.getState()))
+    key = struct.pack("<3d", _MARKER, _MARKER, w[2])
+    at = raw.find(key)
+    if at < 0 or raw.find(key, at + 1) >= 0:
+        raise RuntimeError("Klamp't state layout not understood: cannot set ω")
+    raw[at : at + len(key)] = struct.pack("<3d", *w)
+    sim.setState(base64.b64encode(bytes(raw)).decode())
+    if list(body.getVelocity()[0]) != w:
+        raise RuntimeError(f"Klamp't did not take ω = {w}")
