@@ -16,6 +16,11 @@ ENGINES: dict[str, str] = {
     "klampt": "suctionbench.adapters.klampt:KlamptAdapter",
 }
 
+REPRODUCE_ENGINES: tuple[str, ...] = ("mujoco", "pybullet", "dart")
+"""What `suctionbench reproduce` runs unless `--engines` says otherwise. Klamp't runs every
+experiment too, but its 1-4 ms contact steps take the quick profile past its time aim on 2
+cores (README): `--engines mujoco,pybullet,dart,klampt`."""
+
 
 def make_adapter(engine: str, solver: dict[str, Any] | None = None):
     """A fresh adapter for `engine`, with solver overrides; `ValueError` for an unknown name."""

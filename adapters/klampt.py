@@ -43,7 +43,7 @@ Quirks corrected, one line each, at the conversion that handles them (ENGINE_NOT
 Defaults (`DEFAULT_SOLVER`), one line each:
     * `collision_padding_m` 0.0025: Klamp't's default on links and rigid objects. Contacts act
       where the padded shapes meet: without preshrink, bodies rest padding(a) + padding(b)
-      apart (a fingertip 5 mm from the object, where eq. (5) gives ~0.07 N, not F_max), and
+      apart (a fingertip 5 mm from the object, where eq. (5) gives 0.007 N, not F_max), and
       bodies the scene places touching (the tube on the palm, the pad on its plate) start
       5 mm deep in the layer and are thrown apart at ~0.95 × depth / dt (the centred tube at
       4.7 m/s: `missed`). The harness's suction gap stays the analytic distance between the

@@ -12,7 +12,7 @@ import math
 import sys
 from pathlib import Path
 
-from suctionbench.adapters import ENGINES
+from suctionbench.adapters import ENGINES, REPRODUCE_ENGINES
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_ENGINE = 0, 1, 2, 3
 
@@ -199,12 +199,12 @@ def _cmd_reproduce(args) -> int:
     )
 
 
-def _add_execution_args(parser) -> None:
+def _add_execution_args(parser, default_engines: tuple[str, ...] | None = None) -> None:
     parser.add_argument(
         "--engines",
         type=_engines_arg,
-        default=tuple(ENGINES),
-        help="comma-separated engines (default: all)",
+        default=default_engines or tuple(ENGINES),
+        help=f"comma-separated engines (default: {','.join(default_engines or ('all',))})",
     )
     parser.add_argument("--profile", choices=("quick", "paper", "ci"), default="quick")
     parser.add_argument(
@@ -274,7 +274,7 @@ def build_parser() -> argparse.ArgumentParser:
     chk.set_defaults(func=_cmd_check)
 
     rep = sub.add_parser("reproduce", help="run every paper experiment, score, report")
-    _add_execution_args(rep)
+    _add_execution_args(rep, REPRODUCE_ENGINES)
     rep.set_defaults(func=_cmd_reproduce)
     return parser
 

@@ -13,6 +13,7 @@ import sys
 import time
 from pathlib import Path
 
+from suctionbench.adapters import REPRODUCE_ENGINES
 from suctionbench.harness.paths import EXPERIMENTS_DIR
 from suctionbench.harness.runs.catalogue import PAPER_EXPERIMENTS
 from suctionbench.harness.runs.experiments import expand, experiment_params
@@ -54,7 +55,7 @@ def run_experiment(
 
 def reproduce(
     profile: str = "quick",
-    engines=("mujoco", "pybullet", "dart"),
+    engines=REPRODUCE_ENGINES,
     out=None,
     workers=None,
     executor="local",

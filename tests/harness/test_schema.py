@@ -45,7 +45,7 @@ BAD = {
         "sweep.grid.x_m.step: input should be a valid number, got str 'five'",
     ),
     "unknown_engine": (
-        GOOD.replace("engines: [mujoco, pybullet, dart]", "engines: [gazebo]"),
+        GOOD.replace("engines: [mujoco, pybullet, dart, klampt]", "engines: [gazebo]"),
         "engines: unknown engine 'gazebo'",
     ),
 }
