@@ -1,17 +1,20 @@
 """Water, once, for every engine: drag (eq. 1) and fingertip suction (eq. 5) on one object.
 
 Buoyancy is the adapters' job (neutral buoyancy is a per-engine switch); the forces here are
-computed from harness geometry only and reach the engine through `apply_force`, so all three
+computed from harness geometry only and reach the engine through `apply_force`, so all the
 engines see identical hydrodynamic forces for identical states.
 
-Suction (Sec. IV-A): from each orifice centre to the closest point of the object's surface,
-the analytic gap `harness.model.geometry.ClosestPoint` gives. The force of eq. (5) pulls the object
-at that point towards the orifice, and pulls the distal phalanx equally and oppositely at the
-orifice. Suction behind the pad is ignored: the orifice opens on the pad's front face only, so
-a closest point with a negative component along the pad normal (the object behind or beside
-the finger's back) gets no force, which also keeps the flat-plate model of Fig. 4 within its
-domain. A gap <= 0 (the orifice pressed into the surface, blocked) gives F_max along the pad
-normal. The fingers' own hydrodynamics are neglected, as in the paper (Sec. III).
+Suction (Sec. IV-A): from each orifice centre to the closest point of the object's surface, the
+analytic gap `harness.model.geometry.ClosestPoint` gives. That gap is between the true
+surfaces, whatever an engine does at contact: Klamp't's collision padding keeps bodies 5 mm
+apart without preshrink (`adapters.klampt`), and the suction then sees those 5 mm, as the
+fingertips do; it is never the engine's own distance query. The force of eq. (5) pulls the
+object at that point towards the orifice, and pulls the distal phalanx equally and oppositely
+at the orifice. Suction behind the pad is ignored: the orifice opens on the pad's front face
+only, so a closest point with a negative component along the pad normal (the object behind or
+beside the finger's back) gets no force, which also keeps the flat-plate model of Fig. 4 within
+its domain. A gap <= 0 (the orifice pressed into the surface, blocked) gives F_max along the
+pad normal. The fingers' own hydrodynamics are neglected, as in the paper (Sec. III).
 
 Drag (Sec. III-A): F_d = 1/2 rho |v| v C_d A(v) opposite the object's velocity in still water,
 A the object's area projected normal to v. Angular drag is not modelled (the paper has none).
