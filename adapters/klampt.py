@@ -300,7 +300,6 @@ class KlamptAdapter:
             self._frame_carriers = self._carriers(self._scene.hand.frame_names)
         sim.enableContactFeedbackAll()
         self._contact_pairs = self._pairs()
-        self._steps_since_build = 0
         self._fresh = True
 
     def _pairs(self) -> list[tuple[str, int, str, int]]:
