@@ -9,7 +9,12 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 
 _DPI = 90
-_ENGINE_COLORS = {"mujoco": "tab:blue", "pybullet": "tab:orange", "dart": "tab:green"}
+_ENGINE_COLORS = {
+    "mujoco": "tab:blue",
+    "pybullet": "tab:orange",
+    "dart": "tab:green",
+    "klampt": "tab:red",
+}
 
 
 def _color(engine: str, index: int = 0) -> str:
