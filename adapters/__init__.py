@@ -14,12 +14,19 @@ ENGINES: dict[str, str] = {
     "mujoco": "suctionbench.adapters.mujoco:MujocoAdapter",
     "pybullet": "suctionbench.adapters.pybullet:PybulletAdapter",
     "dart": "suctionbench.adapters.dart:DartAdapter",
+    "klampt": "suctionbench.adapters.klampt:KlamptAdapter",
 }
+
+REPRODUCE_ENGINES: tuple[str, ...] = ("mujoco", "pybullet", "dart")
+"""What `suctionbench reproduce` runs unless `--engines` says otherwise. Klamp't runs every
+experiment too, but its 1-4 ms contact steps take the quick profile past its time aim on 2
+cores (README): `--engines mujoco,pybullet,dart,klampt`."""
 
 DISTRIBUTIONS: dict[str, str] = {
     "mujoco": "mujoco",
     "pybullet": "pybullet",
     "dart": "dartpy",
+    "klampt": "klampt",
 }
 """The PyPI distribution of each engine, whose installed version `engine_version` reads without
 importing the engine."""

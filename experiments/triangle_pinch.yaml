@@ -6,7 +6,7 @@ description: >
   reached, with and without suction, with Table I's static or dynamic mu (acrylic, water).
 paper: "Sec. V-B, Figs. 13-15"
 kind: pinch
-engines: [mujoco, pybullet, dart]
+engines: [mujoco, pybullet, dart, klampt]
 object: {shape: prism, side_length_m: 0.06, length_m: 0.03, mass_kg: 0.03, buoyancy: neutral, material: acrylic}
 conditions: [no_suction, suction]
 # With suction the pads hold Table I's "water with suction" mu (Sec. V-A, V-B).

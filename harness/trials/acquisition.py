@@ -328,8 +328,9 @@ def run_acquisition(trial: AcquisitionTrial, recorder=None) -> TrialResult:
     if run.steps == 0:  # close + hold under half a step: no step ran, the row counts one
         run = dataclasses.replace(run, last_step=0)
     final = adapter.body_state("object")
-    speed = float(np.linalg.norm(final.linear_velocity_ms))
-    spin = float(np.linalg.norm(final.angular_velocity_rads))
+    with np.errstate(over="ignore", invalid="ignore"):  # a blown-up state is an outcome
+        speed = float(np.linalg.norm(final.linear_velocity_ms))
+        spin = float(np.linalg.norm(final.angular_velocity_rads))
     diverged = run.diverged or not np.all(np.isfinite(final.position_m))
     touching = samples.touching
     gap = math.nan

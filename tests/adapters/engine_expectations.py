@@ -9,7 +9,9 @@ Adding an engine is one `EngineExpectations` entry in `EXPECTATIONS`;
 below is a real tolerance or contract test.
 
 Numbers quoted as "measured" were seen with the pinned engines (mujoco 4.0.1, pybullet 3.2.7,
-dartpy 6.20.0), dt = 1 ms.
+dartpy 6.20.0, klampt 0.10.1.post1 at its adapter defaults: padding 2.5 mm, preshrink,
+maxContacts 20), dt = 1 ms. Engine-parametrised tests outside the contract suite (trials) take
+their known failures from `suite_xfail` by test id; `tests/conftest.py` applies them.
 """
 
 from __future__ import annotations
@@ -76,6 +78,7 @@ class EngineExpectations:
     tolerances: dict[str, Tol] = field(default_factory=dict)  # overrides of DEFAULT_TOLERANCES
     xfail: dict[str, str] = field(default_factory=dict)  # contract test name -> reason
     solver_variants: dict[str, dict[str, Any]] = field(default_factory=dict)  # run as well
+    suite_xfail: dict[str, str] = field(default_factory=dict)  # other test id -> reason
 
 
 EXPECTATIONS: dict[str, EngineExpectations] = {
@@ -142,6 +145,98 @@ EXPECTATIONS: dict[str, EngineExpectations] = {
         invalid_solver=({"lcp_solver": "lemke"}, "valid"),
         unknown_friction_partner=(KeyError, "no body"),
         xfail={"test_adapter_is_an_engine_adapter_before_build": _NO_TIME_BEFORE_BUILD},
+    ),
+    "klampt": EngineExpectations(
+        engine_version=r"klampt 0\.10\.1\.post1",
+        capabilities={"friction_cone": "pyramid (ODE dContactApprox1)"},
+        solver_override={"max_contacts": 30},
+        solver_untouched={"preshrink": True},
+        unknown_solver_key_names="collision_padding_m",
+        invalid_solver=({"collision_padding_m": -1.0}, ">= 0"),
+        unknown_friction_partner=(ValueError, "unknown friction partner"),
+        tolerances={
+            "resting_normal_force_rtol": Tol(
+                1e-4, "padded mesh-box contacts still settle at 0.3 s: 2.7e-5 above m g"
+            ),
+        },
+        xfail={
+            "test_frames_and_links_match_pinocchio_at_40_random_configurations": _xfail(
+                "joint_state reads back a set q 8.9e-16 rad off",
+                "Klamp't keeps the configuration in its own (driver-mapped) vector, so a set q "
+                "does not read back to the bit",
+            ),
+            "test_force_on_a_hand_link_equals_its_jacobian_transpose_torque": _xfail(
+                "joint speeds 2.6e-6 rad/s apart on a 0.45 rad/s scale, atol 4.5e-10",
+                "a link force and its J^T torque do not give the same step in Klamp't's "
+                "simulator; cause not isolated yet",
+            ),
+            "test_joints_slammed_into_their_stops_come_back_to_them": _xfail(
+                "1.624 rad after step 200, stop 1.6 + 0.02",
+                "Klamp't's joint stops let slammed fingers past the stop by more than v dt; "
+                "cause not isolated yet",
+            ),
+            "test_closing_fingers_touch_the_cylinder_first_with_every_distal_pad": _xfail(
+                "a pad contact of 8.4e-18 N with its normal pointing into the cylinder",
+                "padded mesh-mesh contacts report near-zero-force points whose normal is "
+                "not from body_a to body_b",
+            ),
+            "test_box_breaks_away_at_the_pair_mu": _xfail(
+                "0.1 mm at F/N = 0.159 for pair μ 0.5 (onset 0.0007, 1 mm 0.228)",
+                "the box creeps on its flickering mesh-box contact set long before μ N",
+            ),
+            "test_box_starts_to_slip_at_the_pair_mu": _xfail(
+                "above 1 µm/s at F/N = 0.0007",
+                "the box creeps on its flickering mesh-box contact set from the first push",
+            ),
+            "test_box_does_not_creep_below_breakaway": _xfail(
+                "1.6 mm in 0.5 s at 0.9 μ N, limit 0.1 mm",
+                "the box creeps on its flickering mesh-box contact set below μ N",
+            ),
+            "test_pair_friction_is_exact_per_pair_with_a_shared_partner": _xfail(
+                "ValueError for the table a-b 1.0, a-plate 0.3, b-plate 0.7",
+                "Klamp't combines per-body μ by 0.707 x harmonic mean: three pairs over three "
+                "bodies with these values have no positive per-body solution",
+            ),
+            "test_centred_tube_is_grasped_and_one_30cm_away_is_missed": _xfail(
+                "pushed_away: in the palm, held by all four fingers, at 0.128 m/s",
+                "contact-set flicker kicks a held tube to 0.2 m/s in 1.2 % of the hold's steps, "
+                "and the last step is one (the tube at y 0 is grasped)",
+            ),
+        },
+        suite_xfail={
+            "test_acrylic_in_water_reproduces_table_i[klampt]": _xfail(
+                "breakaway 0.021 (Table I 0.34), sliding 0.150 (0.20)",
+                "the 7 g pad's mesh-mesh contact set flickers and its speed rings past the "
+                "1 mm/s slip threshold at F_t = 0.02 N",
+            ),
+            **{
+                f"test_every_table_i_cell[klampt-{cell}]": _xfail(
+                    f"breakaway {b}, set μ_s {mu}",
+                    "the 7 g pad rings past the 1 mm/s slip threshold at F_t = 0.02 N "
+                    "(flickering mesh-mesh contacts)",
+                )
+                for cell, b, mu in (
+                    ("acrylic-air", 0.024, 0.51),
+                    ("acrylic-water", 0.021, 0.34),
+                    ("acrylic-suction", 0.024, 0.40),
+                    ("sandpaper-air", 0.024, 0.85),
+                    ("sandpaper-water", 0.024, 0.76),
+                    ("sandpaper-suction", 0.024, 1.16),
+                )
+            },
+            "test_below_the_critical_angle_the_pinch_holds_at_full_squeeze[klampt]": _xfail(
+                "ejected at F_a = 1.288 N; eq. 7 holds to 5.5 N at 8 deg, μ 0.20",
+                "the pads' mesh-mesh contacts creep below μ",
+            ),
+            "test_with_suction_25_deg_holds_up_to_eq_7[klampt-pads]": _xfail(
+                "ejected during the initial 1 N hold; eq. 7: 1.168 N",
+                "the pads' mesh-mesh contacts creep below μ",
+            ),
+            "test_with_suction_25_deg_holds_up_to_eq_7[klampt-ground]": _xfail(
+                "ejected at F_a = 1.832 N; eq. 7: 2.368 N",
+                "the pads' mesh-mesh contacts creep below μ",
+            ),
+        },
     ),
 }
 

@@ -106,6 +106,27 @@ def _why(engine: str, s: Mapping[str, Any]) -> str:
             f"so with a pyramid the breakaway force depends on the push direction; "
             f"penetration corrected by velocity bias."
         )
+    if engine == "klampt":
+        padding = s.get("collision_padding_m")
+        layer = "padding"
+        if isinstance(padding, int | float):
+            layer = f"padding {padding * 1e3:g} mm per body"
+        shrink = (
+            "meshes inset by the padding (preshrink), so padded surfaces are the true ones"
+            if s.get("preshrink")
+            else "no preshrink, so bodies rest padding(a) + padding(b) apart"
+        )
+        solver = _settings_text(
+            s,
+            ("max_contacts", "max contacts"),
+            ("error_reduction_parameter", "ERP"),
+            ("adaptive_time_stepping", "adaptive stepping"),
+        )
+        return (
+            f"Klamp't (the paper's engine): rigid contacts in ODE's dense LCP where padded "
+            f"meshes meet ({layer}; {shrink}); friction 0.707 x harmonic mean of the bodies' "
+            f"μ, solved so each pair gets its μ, on a pyramid ({solver or 'defaults'})."
+        )
     return f"{engine}: settings {dict(s)}."
 
 
