@@ -28,7 +28,6 @@ description: a tiny analytic pinch map (eqs. 7-8), six points
 paper: "Sec. V-B, Fig. 14"
 kind: pinch_map
 engines: [analytic]
-conditions: [no_suction, suction]
 timing: {max_squeeze_n: 5.5}
 sweep:
   vertex_angle_deg: [5, 15, 45]
