@@ -29,10 +29,11 @@ PINCH_CONDITIONS = ("no_suction", "suction")
 PUBLISHED_NAME = "results/published/stuart2019.yaml"
 MAX_RANGE_POINTS = 10_000
 """The most points of one `Range` (the paper's 5 mm grid has 29 x 25)."""
-MAX_TRIALS = 50_000
+MAX_TRIALS = 120_000
 """The most trials one experiment may expand to, at any profile (the largest paper profile,
-`pump_sweep`, has 17550), checked before anything is expanded: 50k records expand in well under a
-second, so `run` reaches its first trial promptly for any file it accepts."""
+`pump_sweep`, has 60480 on issue 9's widened grid in four engines), checked before anything is
+expanded: about twice the largest shipped sweep, so a typo that multiplies a sweep (a 1 mm step,
+fifty seeds) is refused, while `run` still reaches its first trial within about a second."""
 ACQUISITION_SHAPES = ("cylinder", "sphere", "box")
 
 PositiveFloat = Annotated[float, Field(gt=0.0, allow_inf_nan=False)]

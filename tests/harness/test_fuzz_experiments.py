@@ -223,7 +223,7 @@ UNRUNNABLE = {
         # the shipped file lists 4 engines since Klamp't joined, on issue 9's widened grid
         _shipped("pvc_tube_grid").replace("mirror_x: true", "mirror_x: true\n  seeds: "
                                           + str(list(range(50)))),  # fmt: skip
-        "<experiment>: the sweep gives up to 555000 trials, more than the 50000",
+        "<experiment>: the sweep gives up to 555000 trials, more than the 120000",
     ),
 }
 
