@@ -192,7 +192,7 @@ def _fig09(run: RunData, report: CheckReport) -> tuple[Figure, str]:
     ax.set_xlabel("object mass [kg]")
     ax.set_ylabel("grasp region area [cm²]")
     ax.set_title("Fig. 9: region area vs mass, 6 cm cylinder, ± suction", fontsize=10)
-    if metrics:
+    if ax.get_legend_handles_labels()[0]:  # an engine without a mass series draws no line
         ax.legend(fontsize=7, ncol=2, loc="lower left")
     ax.grid(alpha=0.3, which="both")
     return fig, note
