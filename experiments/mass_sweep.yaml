@@ -15,6 +15,8 @@ sweep:
     y_m: {start: 0.0, stop: 0.12, step: 0.01}
     mirror_x: true
   mass_kg: [0.05, 0.1, 0.2, 0.5, 1.0, 2.0, 5.0, 10.0]
+  # Sec. IV-B: "no change" at 10 kg, along the 12 and 30 degree rays bisected to 2 mm.
+  rays: {angles_deg: [12, 30], resolution_m: 0.002, max_reach_m: 0.16, mass_kg: [10.0]}
 claims:
   - mass_sweep.area_no_suction_vs_mass
   - mass_sweep.area_suction_vs_mass
@@ -26,6 +28,8 @@ claims:
   - mass_sweep.area_ratio_50g_to_100g
   - mass_sweep.suction_gain_plateau_50g_to_100g
   - mass_sweep.drag_to_inertia_ratio_at_100g
+  - mass_sweep.ray_12deg_suction_change_at_10kg
+  - mass_sweep.ray_30deg_suction_change_at_10kg
 tags: [paper, acquisition]
 profiles:
   quick:

@@ -14,6 +14,10 @@ sweep:
     x_m: {start: 0.0, stop: 0.14, step: 0.005}
     y_m: {start: 0.0, stop: 0.12, step: 0.005}
     mirror_x: true
+    # The boundary searched from a 4 cm lattice down to 5 mm (harness.runs.sampling).
+    refine: {coarse_step_m: 0.04}
+  # Sec. IV-A: the reach along the 12 and 30 degree rays of Fig. 7, bisected to 2 mm.
+  rays: {angles_deg: [12, 30], resolution_m: 0.002, max_reach_m: 0.16}
 claims:
   - pvc_tube_grid.suction_gain_pct
   - pvc_tube_grid.drag_gain_pct
@@ -23,9 +27,11 @@ claims:
   - pvc_tube_grid.max_object_reynolds
   - pvc_tube_grid.ray_12deg_suction_reach
   - pvc_tube_grid.ray_30deg_suction_reach
+  - pvc_tube_grid.ray_12deg_drag_reach
+  - pvc_tube_grid.ray_30deg_drag_reach
 tags: [paper, acquisition]
 profiles:
   quick:
-    sweep: {grid: {x_m: {start: 0.0, stop: 0.14, step: 0.02}, y_m: {start: 0.0, stop: 0.12, step: 0.02}}}
+    sweep: {grid: {x_m: {start: 0.0, stop: 0.14, step: 0.02}, y_m: {start: 0.0, stop: 0.12, step: 0.02}, refine: null}}
   ci:
-    sweep: {grid: {x_m: {start: 0.0, stop: 0.12, step: 0.04}, y_m: {start: 0.0, stop: 0.08, step: 0.04}}}
+    sweep: {grid: {x_m: {start: 0.0, stop: 0.12, step: 0.04}, y_m: {start: 0.0, stop: 0.08, step: 0.04}, refine: null}}

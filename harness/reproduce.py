@@ -15,7 +15,7 @@ from pathlib import Path
 
 from suctionbench.harness.paths import EXPERIMENTS_DIR
 from suctionbench.harness.runs.catalogue import PAPER_EXPERIMENTS
-from suctionbench.harness.runs.experiments import expand, experiment_params
+from suctionbench.harness.runs.experiments import experiment_params
 from suctionbench.harness.runs.schema import SCHEMA_VERSION, Experiment, load_experiment
 
 
@@ -31,13 +31,14 @@ def run_experiment(
 ):
     """Run one validated experiment into `out`; returns its table."""
     from suctionbench.harness.runs.experiments import run_record
-    from suctionbench.harness.runs.runner import run_records_to_store
+    from suctionbench.harness.runs.rounds import experiment_plan
+    from suctionbench.harness.runs.runner import run_plan_to_store
 
-    records = expand(experiment, list(engines) if engines else None)
-    return run_records_to_store(
+    plan = experiment_plan(experiment, list(engines) if engines else None)
+    return run_plan_to_store(
         experiment.name,
         experiment.content_hash(),
-        records,
+        plan,
         run_record,
         out,
         workers=workers,

@@ -14,6 +14,9 @@ A trial whose `run_fn` raises does not stop the run: its row is `error_row(exc)`
 process that dies (a segfault in an engine, the OOM killer) breaks a local pool; the unfinished
 trials are then retried in a fresh pool, and after a second break each remaining trial runs in
 a process of its own, so that only the trial that kills its process gets an error row.
+
+`Session` keeps one pool (or Dask client) open over several batches, the rounds of an adaptive
+sweep (`harness.runs.rounds`), with the same guarantees per batch.
 """
 
 from __future__ import annotations
@@ -63,29 +66,121 @@ def run_records(
         One result per record, in record order; `error_row(exc)` for a trial that raised.
     """
     records = list(records)
+    check_executor(executor, workers, scheduler)
+    if not records:
+        return []
+    with Session(executor, workers, scheduler) as session:
+        return session.run(records, run_fn, on_result)
+
+
+def check_executor(executor: str, workers: int | None, scheduler: str | None) -> None:
+    """Refuse an unknown executor, fewer than one worker, or a scheduler without Dask."""
     if executor not in EXECUTORS:
         raise ValueError(f"unknown executor {executor!r}; valid: {', '.join(EXECUTORS)}")
     if workers is not None and workers < 1:
         raise ValueError(f"workers must be at least 1, got {workers}")
     if scheduler is not None and executor != "dask":
         raise ValueError("a scheduler address needs executor='dask'")
-    results: list[Any] = [None] * len(records)
-    if not records:
+
+
+class Session:
+    """One executor kept open over several batches of records (the rounds of an adaptive
+    sweep), so that workers start, and import their engines, once per run.
+
+    `run(records, run_fn, on_result)` behaves as `run_records` does for one batch: results in
+    record order, a raising trial an error row, a dying worker costing only its own trial
+    (the broken pool is replaced for the next batch); a first batch of one record runs in
+    this process, and the pool has as many workers as the largest batch needs, at most
+    `workers`. Use as a context manager.
+
+    Args:
+        executor: `"local"` or `"dask"`.
+        workers: worker processes (default all cores); one runs the trials in this process.
+        scheduler: Dask scheduler address; None starts a `LocalCluster` on first use.
+    """
+
+    def __init__(self, executor: str = "local", workers: int | None = None, scheduler=None):
+        check_executor(executor, workers, scheduler)
+        self.executor = executor
+        self.workers = workers or default_workers()
+        self.scheduler = scheduler
+        self._pool: cf.ProcessPoolExecutor | None = None
+        self._pool_size = 0
+        self._client = None
+        self._cluster = None
+
+    def __enter__(self) -> Session:
+        return self
+
+    def __exit__(self, kind, value, traceback) -> None:
+        self.close(wait=kind is None)
+
+    def run(self, records: Sequence[Any], run_fn, on_result: OnResult | None = None) -> list:
+        """Run one batch; the results in record order (`run_records`)."""
+        records = list(records)
+        results: list[Any] = [None] * len(records)
+
+        def deliver(index: int, result: Any) -> None:
+            results[index] = result
+            if on_result is not None:
+                on_result(records[index], result)
+
+        if not records:
+            return results
+        size = min(self.workers, len(records))
+        if self.executor == "dask":
+            _run_dask(records, run_fn, self._dask_client(), deliver)
+        elif size == 1 and self._pool is None:
+            _run_inline(records, run_fn, deliver)
+        else:
+            if self._pool is not None and self._pool_size < size:
+                self._pool.shutdown(wait=True)  # a larger batch than the pool was made for
+                self._pool = None
+            self._run_pool(records, run_fn, deliver, size)
         return results
 
-    def deliver(index: int, result: Any) -> None:
-        results[index] = result
-        if on_result is not None:
-            on_result(records[index], result)
+    def _run_pool(self, records: Sequence[Any], run_fn, deliver, size: int) -> None:
+        pending = list(range(len(records)))
+        for _attempt in range(2):
+            if self._pool is None:
+                self._pool, self._pool_size = _spawn_pool(size), size
+            pending = _pool_pass(self._pool, records, pending, run_fn, deliver)
+            if not pending:
+                return
+            self._pool.shutdown(wait=True)  # broken: a fresh pool for what is left
+            self._pool = None
+        _run_isolated(records, pending, run_fn, self.workers, deliver)
 
-    n_workers = workers or default_workers()
-    if executor == "dask":
-        _run_dask(records, run_fn, n_workers, scheduler, deliver)
-    elif min(n_workers, len(records)) == 1:
-        _run_inline(records, run_fn, deliver)
-    else:
-        _run_pool(records, run_fn, min(n_workers, len(records)), deliver)
-    return results
+    def _dask_client(self):
+        if self._client is None:
+            from distributed import Client, LocalCluster
+
+            if self.scheduler is None:
+                self._cluster = LocalCluster(
+                    n_workers=self.workers,
+                    threads_per_worker=1,
+                    processes=True,
+                    dashboard_address=None,
+                )
+                self._client = Client(self._cluster)
+            else:
+                self._client = Client(self.scheduler)
+        return self._client
+
+    def close(self, wait: bool = True) -> None:
+        """Stop the workers (`wait=False`: without waiting for running trials)."""
+        if self._pool is not None:
+            if wait:
+                self._pool.shutdown(wait=True)
+            else:
+                self._pool.shutdown(wait=False, cancel_futures=True)
+            self._pool = None
+        if self._client is not None:
+            self._client.close()
+            self._client = None
+        if self._cluster is not None:
+            self._cluster.close()
+            self._cluster = None
 
 
 def _call(run_fn: Callable[[Any], Any], record: Any) -> Any:
@@ -106,18 +201,8 @@ def _spawn_pool(workers: int) -> cf.ProcessPoolExecutor:
     )
 
 
-def _run_pool(records: Sequence[Any], run_fn, workers: int, deliver) -> None:
-    pending = list(range(len(records)))
-    for _attempt in range(2):
-        pending = _pool_pass(records, pending, run_fn, workers, deliver)
-        if not pending:
-            return
-    _run_isolated(records, pending, run_fn, workers, deliver)
-
-
-def _pool_pass(records, indices: list[int], run_fn, workers: int, deliver) -> list[int]:
-    """Run `indices` on one pool; the indices left unfinished when the pool broke."""
-    pool = _spawn_pool(min(workers, len(indices)))
+def _pool_pass(pool, records, indices: list[int], run_fn, deliver) -> list[int]:
+    """Run `indices` on `pool`; the indices left unfinished when the pool broke."""
     broken: list[int] = []
     try:
         futures = {pool.submit(_call, run_fn, records[i]): i for i in indices}
@@ -134,7 +219,6 @@ def _pool_pass(records, indices: list[int], run_fn, workers: int, deliver) -> li
     except BaseException:  # Ctrl-C or a failing callback: do not wait for running trials
         pool.shutdown(wait=False, cancel_futures=True)
         raise
-    pool.shutdown(wait=True)
     return sorted(broken)
 
 
@@ -166,32 +250,16 @@ def _run_isolated(records, indices: list[int], run_fn, workers: int, deliver) ->
             pool.shutdown(wait=False, cancel_futures=True)
 
 
-def _run_dask(records: Sequence[Any], run_fn, workers: int, scheduler, deliver) -> None:
-    from distributed import Client, LocalCluster, as_completed
+def _run_dask(records: Sequence[Any], run_fn, client, deliver) -> None:
+    from distributed import as_completed
 
-    cluster = None
-    if scheduler is None:
-        cluster = LocalCluster(
-            n_workers=workers,
-            threads_per_worker=1,
-            processes=True,
-            dashboard_address=None,
-        )
-        client = Client(cluster)
-    else:
-        client = Client(scheduler)
-    try:
-        futures = client.map(functools.partial(_call, run_fn), records, pure=False)
-        index_of = {future.key: i for i, future in enumerate(futures)}
-        for future in as_completed(futures):
-            index = index_of[future.key]
-            try:
-                result = future.result()
-            except Exception as exc:  # KilledWorker, a result that did not unpickle, ...
-                result = error_row(exc)
-            deliver(index, result)
-            future.release()
-    finally:
-        client.close()
-        if cluster is not None:
-            cluster.close()
+    futures = client.map(functools.partial(_call, run_fn), records, pure=False)
+    index_of = {future.key: i for i, future in enumerate(futures)}
+    for future in as_completed(futures):
+        index = index_of[future.key]
+        try:
+            result = future.result()
+        except Exception as exc:  # KilledWorker, a result that did not unpickle, ...
+            result = error_row(exc)
+        deliver(index, result)
+        future.release()

@@ -75,16 +75,16 @@ def _axis(values, default):
     return list(values) if values else [default]
 
 
-def _acquisition(exp: Experiment, engines: list[str]) -> list:
+def acquisition_slices(exp: Experiment, engines: list[str]) -> list:
+    """One template record per slice of an acquisition sweep (engine x condition x mass x
+    pump scale x tilt, in that order), at ``x_m = y_m = 0`` and seed 0; a sweep point is
+    `dataclasses.replace(template, x_m=..., y_m=..., seed=...)`."""
     from dataclasses import replace
 
     from suctionbench.harness.physics import Orifice
     from suctionbench.harness.trials.acquisition import AcquisitionTrial
 
     obj = _object_params(exp)
-    grid = exp.sweep.grid
-    xs = [x for x in grid.x_m.values() if not (grid.mirror_x and x < 0.0)]
-    ys = grid.y_m.values()
     masses = _axis(exp.sweep.mass_kg, obj.mass_kg)
     scales = _axis(exp.sweep.pump_scale, 1.0)
     tilts = _axis(exp.sweep.tilt_deg, 0.0)
@@ -92,20 +92,18 @@ def _acquisition(exp: Experiment, engines: list[str]) -> list:
     hand_args = dict(exp.hand.args)
     hand_args.setdefault("pad_width_m", exp.orifice.pad_width_m)
     hand_args.setdefault("orifice_diameter_m", round(orifice.diameter_m, 9))
-    records = []
+    templates = []
     for engine, condition in itertools.product(engines, exp.conditions):
         # Without suction the pump is irrelevant: one pump scale only (the baseline of all).
         cond_scales = scales if condition == "drag_suction" else [1.0]
-        for mass, scale, tilt, x, y, seed in itertools.product(
-            masses, cond_scales, tilts, xs, ys, exp.sweep.seeds
-        ):
-            records.append(
+        for mass, scale, tilt in itertools.product(masses, cond_scales, tilts):
+            templates.append(
                 AcquisitionTrial(
                     engine=engine,
                     condition=condition,
                     object=replace(obj, mass_kg=mass),
-                    x_m=x,
-                    y_m=y,
+                    x_m=0.0,
+                    y_m=0.0,
                     tilt_deg=tilt,
                     max_flow_m3s=exp.pump.max_flow_lpm * 1e-3 / 60.0,
                     max_force_n=exp.pump.max_force_n,
@@ -126,10 +124,24 @@ def _acquisition(exp: Experiment, engines: list[str]) -> list:
                         )
                     ),
                     solver=_solver(exp, engine),
-                    seed=seed,
+                    seed=0,
                 )
             )
-    return records
+    return templates
+
+
+def _acquisition(exp: Experiment, engines: list[str]) -> list:
+    """Every grid point of every slice (x outer, y inner, seed innermost)."""
+    from dataclasses import replace
+
+    grid = exp.sweep.grid
+    xs = [x for x in grid.x_m.values() if not (grid.mirror_x and x < 0.0)]
+    ys = grid.y_m.values()
+    return [
+        replace(template, x_m=x, y_m=y, seed=seed)
+        for template in acquisition_slices(exp, engines)
+        for x, y, seed in itertools.product(xs, ys, exp.sweep.seeds)
+    ]
 
 
 def _suction_curve(exp: Experiment, engines: list[str]) -> list:
@@ -278,6 +290,11 @@ def experiment_params(exp: Experiment) -> dict[str, Any]:
         params["grid_step_m"] = exp.sweep.grid.x_m.step
         params["grid_step_y_m"] = exp.sweep.grid.y_m.step
         params["mirror_x"] = exp.sweep.grid.mirror_x
+        refine = exp.sweep.grid.refine
+        if refine is not None:  # the lattice the metrics fill in (harness.runs.sampling)
+            params["refine_coarse_step_m"] = refine.coarse_step_m
+            params["grid_x0_m"] = exp.sweep.grid.x_m.start
+            params["grid_y0_m"] = exp.sweep.grid.y_m.start
     params["max_force_n"] = exp.pump.max_force_n
     params["max_squeeze_n"] = exp.timing.max_squeeze_n
     return params

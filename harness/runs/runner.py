@@ -25,12 +25,12 @@ from __future__ import annotations
 
 import time
 from collections import Counter
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
 from suctionbench.harness.logs.mcap import McapLog, select_recorded
-from suctionbench.harness.runs.executors import error_row, run_records
+from suctionbench.harness.runs.executors import error_row
 from suctionbench.harness.runs.store import RunStore
 from suctionbench.harness.trials.records import record_columns, record_key
 
@@ -71,20 +71,37 @@ def acquisition_run_fn(trial, want_frames: bool) -> tuple[dict[str, Any], dict[s
 
 
 class _Progress:
-    """A rich progress bar (stderr, TTY only) plus the one-line summary at the end."""
+    """A rich progress bar (stderr, TTY only) plus the one-line summary at the end.
 
-    def __init__(self, name: str, records: Sequence[Any], done: set[int], enabled: bool):
+    Records come in rounds (`add`): the bar's total grows with each round of a search.
+    """
+
+    def __init__(self, name: str, enabled: bool):
         from rich.console import Console
 
         self.console = Console(stderr=True)
         self.enabled = enabled
-        self.engines = [str(getattr(r, "engine", "trials")) for r in records]
-        self.total = Counter(self.engines)
-        self.finished = Counter(self.engines[i] for i in done)
+        self.engines: list[str] = []
+        self.total: Counter[str] = Counter()
+        self.finished: Counter[str] = Counter()
         self.outcomes: Counter[str] = Counter()
         self.name = name
+        self.rounds = 0
         self.bar = None
-        if enabled and self.console.is_terminal:
+        self.task = None
+
+    def add(self, records: Sequence[Any], done: set[int]) -> None:
+        """A round's unique records (their index is `len(self.engines)` onwards); `done` holds
+        the indices, within `records`, of those already finished."""
+        first = len(self.engines)
+        self.rounds += 1
+        engines = [str(getattr(r, "engine", "trials")) for r in records]
+        self.engines += engines
+        self.total.update(engines)
+        self.finished.update(engines[i] for i in done)
+        if not (self.enabled and self.console.is_terminal):
+            return
+        if self.bar is None:
             from rich.progress import (
                 BarColumn,
                 MofNCompleteColumn,
@@ -107,13 +124,16 @@ class _Progress:
                 transient=False,
             )
             self.task = self.bar.add_task(
-                self._engines_text(),
-                total=len(records),
-                completed=len(done),
-                name=name,
+                self._engines_text(), total=len(records), completed=len(done), name=self.name,
                 rate="",
-            )
+            )  # fmt: skip
             self.bar.start()
+        elif first:
+            label = f"{self.name} (round {self.rounds})"
+            self.bar.update(
+                self.task, total=len(self.engines), advance=len(done), name=label,
+                description=self._engines_text(),
+            )  # fmt: skip
 
     def _engines_text(self) -> str:
         return "  ".join(f"{e} {self.finished[e]}/{n}" for e, n in self.total.items())
@@ -132,17 +152,41 @@ class _Progress:
             self.bar.stop()
             self.bar = None
 
-    def summary(self, table, new: int, resumed: int, seconds: float) -> str:
+    def summary(self, table, new: int, resumed: int, seconds: float, note: str = "") -> str:
         counts = Counter(str(v) for v in table["outcome"]) if "outcome" in table else Counter()
         outcomes = ", ".join(f"{k} {v}" for k, v in sorted(counts.items())) or "no trials"
         plural = "" if len(table) == 1 else "s"
+        rounds = f" in {self.rounds} rounds" if self.rounds > 1 else ""
         line = (
-            f"{self.name}: {len(table)} trial{plural} ({new} new, {resumed} resumed) in "
-            f"{seconds:.1f} s: {outcomes}"
+            f"{self.name}: {len(table)} trial{plural}{rounds} ({new} new, {resumed} resumed) in "
+            f"{seconds:.1f} s: {outcomes}{note}"
         )
         if self.enabled:
             self.console.print(line, highlight=False, soft_wrap=True)
         return line
+
+
+class _Outcomes(Mapping[str, "bool | None"]):
+    """Record key -> success, for a plan: this invocation's results, else the stored part
+    (read on first use: a fixed sweep, which asks for none, reads none)."""
+
+    def __init__(self, store: RunStore):
+        self.store = store
+        self.known: dict[str, bool | None] = {}
+        self.stored: set[str] = set()
+
+    def __getitem__(self, key: str) -> bool | None:
+        if key not in self.known:
+            if key not in self.stored:
+                raise KeyError(key)
+            self.known[key] = self.store.success(key)
+        return self.known[key]
+
+    def __iter__(self):
+        return iter(set(self.known) | self.stored)
+
+    def __len__(self) -> int:
+        return len(set(self.known) | self.stored)
 
 
 def run_records_to_store(
@@ -177,36 +221,57 @@ def run_records_to_store(
     Returns:
         The `trials.parquet` table as a DataFrame.
     """
+    from suctionbench.harness.runs.rounds import FixedPlan
+
+    return run_plan_to_store(
+        name, experiment_hash, FixedPlan(records), run_fn, out_dir, workers=workers,
+        executor=executor, scheduler=scheduler, record=record, metadata=metadata,
+        progress=progress,
+    )  # fmt: skip
+
+
+def run_plan_to_store(
+    name: str,
+    experiment_hash: str,
+    plan,
+    run_fn: RunFn,
+    out_dir: str | Path,
+    workers: int | None = None,
+    executor: str = "local",
+    scheduler: str | None = None,
+    record: str = "default",
+    metadata: dict[str, Any] | None = None,
+    progress: bool = True,
+):
+    """Run a plan's rounds of records into `out_dir`, resuming; returns the table.
+
+    Each round (`plan.next_round(outcomes)`, `harness.runs.rounds`) runs as
+    `run_records_to_store` runs its records, on one executor session kept open over the
+    rounds; the next round is asked for once every trial of this one has finished. A record
+    gets the next position (`trial_order`) when it first appears, so the table is sorted by
+    round, then by the order within the round, whatever the workers or executor. Resume:
+    the rounds are recomputed from the stored outcomes, so a run killed in any round goes on
+    with the very records an uninterrupted run would have used.
+
+    Args: as `run_records_to_store`, with `plan` (`FixedPlan`, `SlicedPlan`, ...) instead of
+    the records.
+
+    Returns:
+        The `trials.parquet` table as a DataFrame.
+    """
+    from suctionbench.harness.runs.executors import Session
+
     start = time.perf_counter()
     out_dir = Path(out_dir)
     store = RunStore(out_dir, name, experiment_hash, metadata)
-    order: dict[str, int] = {}
-    unique: list[tuple[int, str, Any]] = []
-    for position, rec in enumerate(records):
-        key = record_key(rec)
-        if key not in order:
-            order[key] = position
-            unique.append((position, key, rec))
-    recorded = select_recorded([rec for _, _, rec in unique], record)
     done = store.done_keys()
-    todo = [(pos, key, rec) for pos, key, rec in unique if key not in done]
+    outcomes = _Outcomes(store)
+    order: dict[str, int] = {}
+    seen: list[Any] = []
+    bar = _Progress(name, progress)
     frames_mode = "failures" if record == "failures" else "always"
-    items = [(run_fn, rec, frames_mode if key in recorded else None) for _, key, rec in todo]
-    meta_of = {id(item): t for item, t in zip(items, todo, strict=True)}
-    bar = _Progress(
-        name,
-        [rec for _, _, rec in unique],
-        {i for i, (_, key, _) in enumerate(unique) if key in done},
-        progress,
-    )
-    index_of = {key: i for i, (_, key, _) in enumerate(unique)}
-    log = None
-    if any(item[2] is not None for item in items):
-        log = McapLog(
-            out_dir / LOG_FILE,
-            merge_from=out_dir / LOG_FILE,
-            metadata={"experiment": name, "experiment_hash": experiment_hash},
-        )
+    log: McapLog | None = None
+    new = 0
 
     def on_result(item, result) -> None:
         position, key, rec = meta_of[id(item)]
@@ -215,25 +280,49 @@ def run_records_to_store(
         else:  # the executor's own error row (a worker died, a result did not unpickle)
             row, payload = dict(result), None
         store.write(rec, row, position)
+        outcomes.known[key] = None if row.get("outcome") == "error" else bool(row.get("success"))
         if log is not None and item[2] is not None:
             if payload is not None or row.get("outcome") == "error":
                 scene = payload.get("scene") if payload else None
                 log.write_trial(key, scene, record_columns(rec), row, payload)
-        bar.advance(index_of[key], str(row.get("outcome")))
+        bar.advance(position, str(row.get("outcome")))
 
     try:
-        run_records(
-            items,
-            run_one,
-            executor=executor,
-            workers=workers,
-            scheduler=scheduler,
-            on_result=on_result,
-        )
+        with Session(executor, workers, scheduler) as session:
+            batch = plan.next_round(outcomes)
+            while batch:
+                unique: list[tuple[int, str, Any]] = []
+                for rec in batch:
+                    key = record_key(rec)
+                    if key not in order:
+                        order[key] = len(order)
+                        unique.append((order[key], key, rec))
+                seen += [rec for _, _, rec in unique]
+                recorded = select_recorded(seen, record)
+                todo = [(pos, key, rec) for pos, key, rec in unique if key not in done]
+                outcomes.stored |= {key for _, key, _ in unique if key in done}
+                items = [
+                    (run_fn, rec, frames_mode if key in recorded else None) for _, key, rec in todo
+                ]
+                meta_of = {id(item): t for item, t in zip(items, todo, strict=True)}
+                bar.add([rec for _, _, rec in unique],
+                        {i for i, (_, key, _) in enumerate(unique) if key in done})  # fmt: skip
+                if log is None and any(item[2] is not None for item in items):
+                    log = McapLog(
+                        out_dir / LOG_FILE,
+                        merge_from=out_dir / LOG_FILE,
+                        metadata={"experiment": name, "experiment_hash": experiment_hash},
+                    )
+                new += len(todo)
+                session.run(items, run_one, on_result)
+                batch = plan.next_round(outcomes)
     finally:
         bar.stop()
         if log is not None:
             log.close()
     table = store.finalize(order=order)
-    bar.summary(table, len(todo), len(unique) - len(todo), time.perf_counter() - start)
+    note = ""
+    if getattr(plan, "stalled", False):
+        note = "; a search stopped at a trial that ended in an error: run again to go on"
+    bar.summary(table, new, len(order) - new, time.perf_counter() - start, note)
     return table

@@ -67,6 +67,24 @@ class Range(_Strict):
         return [round(self.start + i * self.step, 9) for i in range(n + 1)]
 
 
+class Refine(_Strict):
+    """Adaptive region sampling: the region by boundary search (`harness.runs.sampling`).
+
+    The grid's step is the resolution (the same in x and y). Round 0 samples a lattice of
+    `coarse_step_m` (a power of two times the step) over the grid's range; each next round
+    subdivides the cells whose corners disagree, down to the step, and grows the lattice by
+    a coarse cell wherever success touches its edge: past `stop` in x and y, and below the x
+    `start` unless the grid is mirrored (x = 0 is then the mirror axis; y = 0 is the palm),
+    never farther than `grow_limit_m` from the origin. The area counts the refined lattice's
+    points, those not sampled classified by the corners of their smallest sampled cell.
+    """
+
+    coarse_step_m: PositiveFloat = Field(description="step of round 0's lattice [m]")
+    grow_limit_m: PositiveFloat = Field(
+        default=0.3, description="the lattice never grows past |x| or y of this [m]"
+    )
+
+
 class Grid(_Strict):
     """Object placements in the grasping plane (Sec. IV: origin at the palm centre)."""
 
@@ -76,12 +94,67 @@ class Grid(_Strict):
         default=False,
         description="Simulate x >= 0 only and mirror the region (the hand is symmetric; Fig. 7).",
     )
+    refine: Refine | None = Field(
+        default=None,
+        description="Search the region's boundary instead of sampling every grid point.",
+    )
+
+    @model_validator(mode="after")
+    def _refinable(self):
+        if self.refine is None:
+            return self
+        step = self.x_m.step
+        if not math.isclose(step, self.y_m.step, rel_tol=1e-9):
+            raise ValueError("refine needs the same step in x_m and y_m (the resolution)")
+        ratio = self.refine.coarse_step_m / step
+        cells = round(ratio)
+        if abs(ratio - cells) > 1e-6 * ratio or cells < 2 or cells & (cells - 1):
+            raise ValueError(
+                f"refine.coarse_step_m must be a power of two (>= 2) times the step {step!r} m, "
+                f"got {self.refine.coarse_step_m!r} m"
+            )
+        if self.mirror_x and abs(self.x_m.start) > 1e-12:
+            raise ValueError("a mirrored grid refined from its axis needs x_m.start = 0")
+        reach = max(abs(self.x_m.start), abs(self.x_m.stop), abs(self.y_m.stop))
+        if self.refine.grow_limit_m < reach:
+            raise ValueError("refine.grow_limit_m must cover the grid's range")
+        return self
+
+
+class Rays(_Strict):
+    """Reach of the region along rays from the palm centre, by bisection (Sec. IV-A, Fig. 7).
+
+    Each ray (engine x condition x swept point x angle) is bisected on ``[0, max_reach_m]``
+    until the bracket is at most `resolution_m` wide (about 7 trials for 2 mm in 16 cm),
+    one trial per ray and round (`harness.runs.sampling.RaySearch`).
+    """
+
+    angles_deg: list[Annotated[float, Field(gt=0.0, lt=180.0)]] = Field(
+        min_length=1, description="anticlockwise from the palm plane (+x) [deg]"
+    )
+    resolution_m: PositiveFloat = 0.002
+    max_reach_m: PositiveFloat = 0.16
+    limit_m: PositiveFloat = Field(
+        default=0.3, description="a bracket whose top succeeds grows, never past this [m]"
+    )
+    mass_kg: list[PositiveFloat] | None = Field(
+        default=None, description="the masses the rays are measured at (default: every one)"
+    )
+
+    @model_validator(mode="after")
+    def _bracket(self):
+        if self.resolution_m >= self.max_reach_m:
+            raise ValueError("resolution_m must be smaller than max_reach_m")
+        if self.limit_m < self.max_reach_m:
+            raise ValueError("limit_m must be at least max_reach_m")
+        return self
 
 
 class Sweep(_Strict):
     """The axes of the sweep; the trials are the product of every axis given."""
 
     grid: Grid | None = None
+    rays: Rays | None = None
     mass_kg: list[PositiveFloat] | None = None
     pump_scale: list[NonNegativeFloat] | None = None
     tilt_deg: list[FiniteFloat] | None = None
@@ -221,6 +294,15 @@ class Experiment(_Strict):
                 )
         if self.kind == "acquisition" and (self.object is None or self.sweep.grid is None):
             raise ValueError("an acquisition experiment needs an object and a sweep.grid")
+        if self.sweep.rays is not None:
+            if self.kind != "acquisition":
+                raise ValueError("sweep.rays belongs to an acquisition experiment")
+            masses = self.sweep.mass_kg or [self.object.mass_kg]
+            if self.sweep.grid.mirror_x and max(self.sweep.rays.angles_deg) > 90.0:
+                raise ValueError("a mirrored grid takes rays of at most 90 degrees (x >= 0)")
+            for mass in self.sweep.rays.mass_kg or []:
+                if not any(math.isclose(mass, m, rel_tol=1e-9) for m in masses):
+                    raise ValueError(f"sweep.rays.mass_kg: {mass!r} kg is not a swept mass")
         if self.kind == "pinch_map" and self.engines != ["analytic"]:
             raise ValueError("a pinch_map experiment is analytic: engines must be [analytic]")
         for engine in self.solver:
@@ -241,7 +323,14 @@ class Experiment(_Strict):
 
     def content_hash(self) -> str:
         """Hash of the experiment's resolved content (changes when anything changes)."""
-        text = json.dumps(self.model_dump(mode="json"), sort_keys=True)
+        data = self.model_dump(mode="json")
+        # The adaptive options, when not used, leave the hash of every experiment written
+        # before they existed unchanged (and its stored trials resumable).
+        if data["sweep"].get("rays") is None:
+            data["sweep"].pop("rays", None)
+        if data["sweep"].get("grid") is not None and data["sweep"]["grid"].get("refine") is None:
+            data["sweep"]["grid"].pop("refine", None)
+        text = json.dumps(data, sort_keys=True)
         return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 

@@ -196,6 +196,11 @@ class RunStore:
         done, errors = self._part_files()
         return errors - done
 
+    def success(self, key: str) -> bool:
+        """The ``success`` of a finished trial, read from its part file."""
+        table = pq.read_table(self.part_path(key), columns=["success"])
+        return bool(table.column("success")[0].as_py())
+
     def row(self, record: Any, row: dict[str, Any], order: int) -> dict[str, Any]:
         """The table row of one trial: key, order, input columns, result columns."""
         inputs = record_columns(record)

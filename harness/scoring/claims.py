@@ -71,6 +71,7 @@ Direction = Literal[
     "zero",
 ]
 VerdictName = Literal["pass", "fail", "not_run"]
+Evidence = Literal["paper_result", "model_input", "engine_fidelity"]
 
 EXPERIMENTS: tuple[str, ...] = EXPERIMENT_NAMES
 
@@ -101,6 +102,8 @@ METRICS: Mapping[str, Mapping[str, str]] = {
         "ray_reach_drag_suction_12deg_m": "same with drag and suction [m]",
         "ray_reach_drag_30deg_m": "farthest success along the 30 deg ray, drag only [m]",
         "ray_reach_drag_suction_30deg_m": "same with drag and suction [m]",
+        "ray_reach_none_12deg_m": "farthest success along the 12 deg ray, no hydrodynamics [m]",
+        "ray_reach_none_30deg_m": "farthest success along the 30 deg ray, no hydrodynamics [m]",
     },
     "mass_sweep": {
         "area_no_suction_m2_vs_mass": "largest successive step of the no-suction area as mass "
@@ -115,6 +118,13 @@ METRICS: Mapping[str, Mapping[str, str]] = {
         "area_ratio_50g_to_100g": "no-suction area at 50 g / at 100 g [1]",
         "suction_gain_pct_diff_50g_to_100g": "gain(50 g) - gain(100 g) [%]",
         "max_drag_to_inertia_ratio_at_100g": "peak |F_drag| / peak |m a| at 100 g [1]",
+        "ray_reach_drag_12deg_at_10kg_m": "reach along the 12 deg ray at 10 kg, drag only [m]",
+        "ray_reach_drag_suction_12deg_at_10kg_m": "same with drag and suction [m]",
+        "ray_reach_drag_30deg_at_10kg_m": "reach along the 30 deg ray at 10 kg, drag only [m]",
+        "ray_reach_drag_suction_30deg_at_10kg_m": "same with drag and suction [m]",
+        "ray_reach_suction_change_12deg_at_10kg_m": "|reach with suction - without| along the "
+        "12 deg ray at 10 kg [m]",
+        "ray_reach_suction_change_30deg_at_10kg_m": "same along the 30 deg ray [m]",
     },
     "pump_sweep": {
         "suction_gain_pct_vs_pump_scale": "smallest successive step of the mass-averaged gain "
@@ -223,6 +233,9 @@ class Claim(BaseModel):
         required: Whether ``check`` must fail when this claim fails.
         ci: Whether the coarse CI profile scores this claim.
         calibrated: Whether the hand model's free parameters were fitted on this claim.
+        evidence: What the claim is evidence of: a result of the paper (``paper_result``), a
+            model input checked back (``model_input``), or how faithfully an engine applies
+            the model (``engine_fidelity``). Optional.
         note: Free text. Required for claims that are not required or are calibrated.
     """
 
@@ -248,6 +261,7 @@ class Claim(BaseModel):
     required: bool
     ci: bool
     calibrated: bool
+    evidence: Evidence | None = None
     note: NonEmptyStr | None = None
 
     @model_validator(mode="after")
@@ -371,11 +385,14 @@ def load_published(path: str | os.PathLike[str] | None = None) -> PublishedResul
     - pvc_tube_grid: area_none_m2, area_drag_m2, area_drag_suction_m2, suction_gain_pct,
       drag_gain_pct, closing_time_s, max_fingertip_speed_ms, max_object_reynolds,
       ray_reach_drag_12deg_m, ray_reach_drag_suction_12deg_m, ray_reach_drag_30deg_m,
-      ray_reach_drag_suction_30deg_m.
+      ray_reach_drag_suction_30deg_m, ray_reach_none_12deg_m, ray_reach_none_30deg_m.
     - mass_sweep: area_no_suction_m2_vs_mass, area_suction_m2_vs_mass,
       suction_gain_pct_vs_mass, suction_gain_pct_at_10kg, suction_gain_pct_at_1kg,
       max_suction_gain_pct_above_2kg, min_suction_gain_pct_below_1kg, area_ratio_50g_to_100g,
-      suction_gain_pct_diff_50g_to_100g, max_drag_to_inertia_ratio_at_100g.
+      suction_gain_pct_diff_50g_to_100g, max_drag_to_inertia_ratio_at_100g,
+      ray_reach_drag_12deg_at_10kg_m, ray_reach_drag_suction_12deg_at_10kg_m,
+      ray_reach_drag_30deg_at_10kg_m, ray_reach_drag_suction_30deg_at_10kg_m,
+      ray_reach_suction_change_12deg_at_10kg_m, ray_reach_suction_change_30deg_at_10kg_m.
     - pump_sweep: suction_gain_pct_vs_pump_scale, sensitivity_vs_mass_linear_r2,
       most_sensitive_mass_kg, suction_gain_pct_at_10kg_max_scale.
     - tilt_5deg: suction_gain_pct_aligned, suction_gain_pct_tilted,

@@ -43,7 +43,9 @@ __all__ = [
 RUN_FILE = "run.json"
 TRIALS_FILE = "trials.parquet"
 SCHEMA_VERSION = 1
-_GRID_KEYS = frozenset({"grid_step_m", "grid_step_y_m", "mirror_x"})
+_GRID_KEYS = frozenset(
+    {"grid_step_m", "grid_step_y_m", "mirror_x", "refine_coarse_step_m", "grid_x0_m", "grid_y0_m"}
+)
 
 
 class RunDirError(ValueError):
@@ -129,8 +131,9 @@ def resolve_params(
     its YAML (``experiments/<name>.yaml`` at ``profile``), gives the grid step, mirroring,
     pump, orifice, object and engines (`harness.runs.experiments.experiment_params` plus those);
     ``params`` recorded in the experiment's ``run.json`` (top level or under ``metadata``)
-    override it; the grid (``grid_step_m``, ``grid_step_y_m``, ``mirror_x``)
-    is taken whole from ``params`` when it names any of them, never mixed with the YAML's.
+    override it; the grid (``grid_step_m``, ``grid_step_y_m``, ``mirror_x`` and, for a refined
+    grid, ``refine_coarse_step_m``, ``grid_x0_m``, ``grid_y0_m``) is taken whole from
+    ``params`` when it names any of them, never mixed with the YAML's.
 
     Args:
         name: The experiment.

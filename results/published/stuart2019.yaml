@@ -246,16 +246,17 @@ claims:
     source: Sec. IV-A, Fig. 7
     quote: 'two vectors, corresponding to 12° and 30° measured anticlockwise from the palm as shown in Fig. 7, were chosen for more detailed investigation of the effects of suction flow.'
     kind: ordering
-    op: '>='
+    op: '>'
     other_metric: ray_reach_drag_12deg_m
     unit: m
-    required: false
-    ci: false
+    required: true
+    ci: true
     calibrated: false
+    evidence: paper_result
     note: >-
-      Farthest successful start along the 12° ray, with drag + suction vs drag only. Not
-      required: the paper reports only experimental dots along the ray, which were sensitive
-      to out-of-plane orientation.
+      Reach of the region along the 12° ray, bisected to 2 mm (sweep.rays), with drag +
+      suction vs drag only. Strict: suction must extend the reach by at least one bisection
+      step, the effect the paper probed along the rays.
 
   - id: pvc_tube_grid.ray_30deg_suction_reach
     experiment: pvc_tube_grid
@@ -263,13 +264,51 @@ claims:
     source: Sec. IV-A, Fig. 7
     quote: 'two vectors, corresponding to 12° and 30° measured anticlockwise from the palm as shown in Fig. 7, were chosen for more detailed investigation of the effects of suction flow.'
     kind: ordering
-    op: '>='
+    op: '>'
     other_metric: ray_reach_drag_30deg_m
     unit: m
-    required: false
-    ci: false
+    required: true
+    ci: true
     calibrated: false
-    note: Same as the 12° ray, on the 30° ray. Not required, for the same reason.
+    evidence: paper_result
+    note: >-
+      Reach of the region along the 30° ray, bisected to 2 mm (sweep.rays), with drag +
+      suction vs drag only. Strict: suction must extend the reach by at least one bisection
+      step, the effect the paper probed along the rays.
+
+  - id: pvc_tube_grid.ray_12deg_drag_reach
+    experiment: pvc_tube_grid
+    metric: ray_reach_drag_12deg_m
+    source: Sec. IV-A, Fig. 7
+    quote: 'Fluid drag on the object is necessary to match the grasp regions found experimentally and increases the grasp region.'
+    kind: ordering
+    op: '>'
+    other_metric: ray_reach_none_12deg_m
+    unit: m
+    required: true
+    ci: true
+    calibrated: false
+    evidence: paper_result
+    note: >-
+      Reach along the 12° ray, bisected to 2 mm, with drag vs without hydrodynamics.
+      Strict: drag must extend the reach by at least one bisection step.
+
+  - id: pvc_tube_grid.ray_30deg_drag_reach
+    experiment: pvc_tube_grid
+    metric: ray_reach_drag_30deg_m
+    source: Sec. IV-A, Fig. 7
+    quote: 'Fluid drag on the object is necessary to match the grasp regions found experimentally and increases the grasp region.'
+    kind: ordering
+    op: '>'
+    other_metric: ray_reach_none_30deg_m
+    unit: m
+    required: true
+    ci: true
+    calibrated: false
+    evidence: paper_result
+    note: >-
+      Reach along the 30° ray, bisected to 2 mm, with drag vs without hydrodynamics.
+      Strict: drag must extend the reach by at least one bisection step.
 
   # ---------------------------------------------------------------- mass_sweep
   - id: mass_sweep.area_no_suction_vs_mass
@@ -442,6 +481,40 @@ claims:
     note: >-
       Peak |F_drag| over peak |m a| of the 100-g cylinder during acquisition. Not required:
       the paper does not define "object inertia".
+
+  - id: mass_sweep.ray_12deg_suction_change_at_10kg
+    experiment: mass_sweep
+    metric: ray_reach_suction_change_12deg_at_10kg_m
+    source: Sec. IV-B, Fig. 8
+    quote: 'The 10-kg object (black) sees no change in the grasp region with the addition of suction.'
+    kind: threshold
+    op: '<='
+    bound: 0.002
+    unit: m
+    required: true
+    ci: true
+    calibrated: false
+    evidence: paper_result
+    note: >-
+      |reach with suction - reach without| along the 12° ray at 10 kg, each bisected to
+      2 mm (sweep.rays): "no change" within the resolution of the bisection.
+
+  - id: mass_sweep.ray_30deg_suction_change_at_10kg
+    experiment: mass_sweep
+    metric: ray_reach_suction_change_30deg_at_10kg_m
+    source: Sec. IV-B, Fig. 8
+    quote: 'The 10-kg object (black) sees no change in the grasp region with the addition of suction.'
+    kind: threshold
+    op: '<='
+    bound: 0.002
+    unit: m
+    required: true
+    ci: true
+    calibrated: false
+    evidence: paper_result
+    note: >-
+      |reach with suction - reach without| along the 30° ray at 10 kg, each bisected to
+      2 mm (sweep.rays): "no change" within the resolution of the bisection.
 
   # ---------------------------------------------------------------- pump_sweep
   - id: pump_sweep.suction_gain_vs_pump_scale

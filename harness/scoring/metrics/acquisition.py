@@ -27,10 +27,13 @@ from suctionbench.harness.scoring.metrics.common import (
     slice_rows,
 )
 from suctionbench.harness.scoring.metrics.regions import (
+    bisection_reach_m,
     edge_distance_cells,
     gain_pct,
     ray_reach_m,
+    ray_rows,
     region_area_m2,
+    region_table,
     two_finger_cells,
 )
 
@@ -41,6 +44,7 @@ WATER_VISCOSITY_PAS = 1.0e-3
 """Dynamic viscosity of water at about 20 °C [Pa s], for the Reynolds number (Sec. III-A)."""
 
 _RAY_ANGLES_DEG = (12.0, 30.0)  # Sec. IV-A, Fig. 7
+_CONDITION_NAMES = {"no_hydro": "none", "drag": "drag", "drag_suction": "drag_suction"}
 _DEFAULT_GAIN_THRESHOLD_PCT = 10.0  # "no notable effect" (stuart2019.yaml, mass_sweep)
 
 
@@ -105,8 +109,26 @@ def _max_reynolds(df: pd.DataFrame, params: Mapping[str, Any]) -> float | None:
     return rho * speed * diameter / WATER_VISCOSITY_PAS
 
 
+def _ray_metrics(rays: pd.DataFrame, suffix: str = "") -> Metrics:
+    """``ray_reach_<condition>_<angle>deg<suffix>_m`` of every ray the samples hold."""
+    out: Metrics = {}
+    if rays.empty:
+        return out
+    for condition, name in _CONDITION_NAMES.items():
+        rows = slice_rows(rays, condition=condition)
+        for angle in _unique_floats(rows, "ray_angle_deg"):
+            _put(out, f"ray_reach_{name}_{angle:g}deg{suffix}_m", bisection_reach_m(rows, angle))
+    return out
+
+
 def _grid_metrics(df: pd.DataFrame, params: Mapping[str, Any], rays: bool) -> Metrics:
-    """pvc_tube_grid (Sec. IV-A, Figs. 6-7) metrics of one engine; also any new grid."""
+    """pvc_tube_grid (Sec. IV-A, Figs. 6-7) metrics of one engine; also any new grid.
+
+    The ray reaches come from the table's ray samples (bisection, `sweep.rays`) when it has
+    them, else from the region cells on each ray (drag and drag + suction).
+    """
+    samples = ray_rows(df)
+    df = region_table(df, params)
     steps, mirror = _acq_setup(df, params)
     out: Metrics = {}
     areas = {c: _area(df, steps, mirror, condition=c) for c in ("no_hydro", "drag", "drag_suction")}
@@ -122,7 +144,9 @@ def _grid_metrics(df: pd.DataFrame, params: Mapping[str, Any], rays: bool) -> Me
         _peak(df, "max_fingertip_speed_ms", "peak_fingertip_speed_ms"),
     )
     _put(out, "max_object_reynolds", _max_reynolds(df, params))
-    if rays:
+    if rays and not samples.empty:
+        out.update(_ray_metrics(samples))
+    elif rays:
         for condition in ("drag", "drag_suction"):
             rows = slice_rows(df, condition=condition)
             if rows.empty:
@@ -163,7 +187,14 @@ def _fade_mass_kg(gain: Series, threshold_pct: float) -> float | None:
 
 
 def _mass_sweep_metrics(df: pd.DataFrame, params: Mapping[str, Any]) -> Metrics:
-    """mass_sweep (Sec. IV-B, Figs. 8-9) metrics of one engine."""
+    """mass_sweep (Sec. IV-B, Figs. 8-9) metrics of one engine.
+
+    Rays (`sweep.rays`) give ``ray_reach_<condition>_<angle>deg_at_<mass>kg_m`` per mass
+    (``0.1`` written ``0p1``) and ``ray_reach_suction_change_<angle>deg_at_<mass>kg_m``,
+    ``|reach with suction - reach without|``.
+    """
+    samples = ray_rows(df)
+    df = region_table(df, params)
     steps, mirror = _acq_setup(df, params)
     area_d, area_s, gain = _mass_series(df, steps, mirror)
     out: Metrics = {}
@@ -192,6 +223,16 @@ def _mass_sweep_metrics(df: pd.DataFrame, params: Mapping[str, Any]) -> Metrics:
         _put(out, "max_drag_to_inertia_ratio_at_100g", drag / inertia)
     threshold = float(params.get("gain_threshold_pct", _DEFAULT_GAIN_THRESHOLD_PCT))
     _put(out, "mass_gain_below_threshold_kg", _fade_mass_kg(gain, threshold))
+    for mass in _unique_floats(samples, "object_mass_kg"):
+        suffix = "_at_" + f"{mass:g}".replace(".", "p") + "kg"
+        reach = _ray_metrics(slice_rows(samples, object_mass_kg=mass), suffix)
+        out.update(reach)
+        for angle in _unique_floats(samples, "ray_angle_deg"):
+            with_ = reach.get(f"ray_reach_drag_suction_{angle:g}deg{suffix}_m")
+            without = reach.get(f"ray_reach_drag_{angle:g}deg{suffix}_m")
+            if with_ is not None and without is not None:
+                name = f"ray_reach_suction_change_{angle:g}deg{suffix}_m"
+                _put(out, name, abs(float(with_) - float(without)))
     return out
 
 
@@ -256,6 +297,7 @@ def _pump_sweep_metrics(df: pd.DataFrame, params: Mapping[str, Any]) -> Metrics:
     least-squares slope of its gain over the pump scales; ``sensitivity_vs_mass_linear_r2``
     and ``most_sensitive_mass_kg`` need three masses or more.
     """
+    df = region_table(df, params)
     steps, mirror = _acq_setup(df, params)
     table = pump_gain_table(df, steps, mirror)
     out: Metrics = {}
@@ -293,6 +335,7 @@ def _tilt_metrics(df: pd.DataFrame, params: Mapping[str, Any]) -> Metrics:
     The tilted slice is the largest |tilt| of the table; two-finger cells are counted once per
     simulated cell and condition (both conditions, not mirrored).
     """
+    df = region_table(df, params)
     steps, mirror = _acq_setup(df, params)
     out: Metrics = {}
     tilts = _unique_floats(df, "tilt_deg")

@@ -4,6 +4,13 @@ Region cells and areas (a cell is in the region when at least half of its trials
 mirrored grids count x > 0 twice), suction and drag gains (Sec. IV-A), ray reach along 12 and 30
 degrees (Fig. 7), the IoU of two regions (engine agreement), two-finger cells and their distance
 to the region's edge (Sec. IV-D, Fig. 11). Conventions: `harness.scoring.metrics.common`.
+
+Searched regions and rays (`harness.runs.rounds`): a table may hold ray samples (rows with
+``ray_angle_deg``), which `grid_rows` leaves out of every region and `bisection_reach_m`
+measures; a refined grid (``sweep.grid.refine``) holds only the points its search sampled, and
+`refined_region_table` adds the others, classified by the corners of their smallest sampled
+cell (`harness.runs.sampling.classify_region`), so that every region metric counts the refined
+lattice exactly as it counts a dense grid.
 """
 
 from __future__ import annotations
@@ -14,10 +21,22 @@ from collections.abc import Iterable, Sequence
 import numpy as np
 import pandas as pd
 
+from suctionbench.harness.runs.sampling import (
+    classify_region,
+    lattice_coordinate_m,
+    ray_reach_from_samples,
+)
 from suctionbench.harness.scoring.metrics.common import grid_steps_m, slice_rows
 
 _DECIMALS = 9  # coordinates are rounded to 1e-9 m (as `harness.runs.schema.Range.values` does)
 _SUCCESS_OUTCOMES = frozenset({"power_grasp", "two_finger_grasp"})
+RAY_ANGLE_COLUMN = "ray_angle_deg"
+"""The column that marks a ray sample (`harness.runs.rounds.RayTrial`); NaN on grid rows."""
+RAY_RADIUS_COLUMN = "ray_radius_m"
+SLICE_COLUMNS = ("engine", "condition", "object_mass_kg", "pump_scale", "tilt_deg")
+"""The columns that tell one region of an acquisition table from another."""
+INFERRED_OUTCOMES = ("inferred_inside", "inferred_outside")
+"""Outcomes of the lattice points a refined search did not sample (`refined_region_table`)."""
 
 
 def _success(df: pd.DataFrame) -> np.ndarray:
@@ -297,3 +316,117 @@ def edge_distance_cells(
         cj = (float(cy) - y0) / dy + 1
         distances.append(float(np.sqrt(np.min((out_i - ci) ** 2 + (out_j - cj) ** 2))))
     return distances
+
+
+# ----------------------------------------------------------------------------- searched tables
+
+
+def _ray_mask(df: pd.DataFrame) -> np.ndarray:
+    if RAY_ANGLE_COLUMN not in df.columns:
+        return np.zeros(len(df), dtype=bool)
+    return pd.to_numeric(df[RAY_ANGLE_COLUMN], errors="coerce").notna().to_numpy()
+
+
+def grid_rows(df: pd.DataFrame) -> pd.DataFrame:
+    """The rows of an acquisition table that sample its grid (ray samples left out)."""
+    mask = _ray_mask(df)
+    return df if not mask.any() else df[~mask]
+
+
+def ray_rows(df: pd.DataFrame) -> pd.DataFrame:
+    """The ray samples of an acquisition table (`harness.runs.rounds.RayTrial` rows)."""
+    return df[_ray_mask(df)]
+
+
+def refined_region_table(
+    df: pd.DataFrame, x0_m: float, y0_m: float, step_m: float, coarse_step_m: float
+) -> pd.DataFrame:
+    """A refined grid's table with every lattice point its search did not sample added.
+
+    Each region (one slice: `SLICE_COLUMNS`) is classified on its own: a sampled point is in
+    the region when at least half of its trials succeeded; a point not sampled takes the
+    class of the corners of the smallest sampled cell that holds it (cells classified by
+    their corners, `harness.runs.sampling.classify_region`, not marching squares). Added rows
+    have the slice's columns, ``x_m``, ``y_m``, ``success`` and an ``outcome`` of
+    ``inferred_inside`` or ``inferred_outside``; every other column is missing (NaN).
+
+    Args:
+        df: Grid rows of an acquisition table (`grid_rows`).
+        x0_m: The grid's x start (lattice index 0) [m].
+        y0_m: The grid's y start [m].
+        step_m: The resolution (the grid's step) [m].
+        coarse_step_m: The step of the search's first lattice [m].
+
+    Returns:
+        The sampled rows, then the added ones (by slice, then x, then y).
+    """
+    if df.empty:
+        return df
+    coarse = int(round(coarse_step_m / step_m))
+    keys = [c for c in SLICE_COLUMNS if c in df.columns]
+    i = np.rint((df["x_m"].to_numpy(dtype=float) - x0_m) / step_m).astype(int)
+    j = np.rint((df["y_m"].to_numpy(dtype=float) - y0_m) / step_m).astype(int)
+    frame = pd.DataFrame({"i": i, "j": j, "ok": _success(df).astype(float)}, index=df.index)
+    added: list[dict] = []
+    for values, group in df.groupby(keys, sort=True, dropna=False) if keys else [((), df)]:
+        cells = frame.loc[group.index].groupby(["i", "j"], sort=True)["ok"].mean()
+        samples = {(int(a), int(b)): bool(v >= 0.5) for (a, b), v in cells.items()}
+        base = dict(zip(keys, values if isinstance(values, tuple) else (values,), strict=True))
+        for point, inside in sorted(classify_region(samples, coarse).items()):
+            if point in samples:
+                continue
+            added.append(
+                {
+                    **base,
+                    "x_m": lattice_coordinate_m(x0_m, step_m, point[0]),
+                    "y_m": lattice_coordinate_m(y0_m, step_m, point[1]),
+                    "success": inside,
+                    "outcome": INFERRED_OUTCOMES[0] if inside else INFERRED_OUTCOMES[1],
+                }
+            )
+    if not added:
+        return df
+    return pd.concat([df, pd.DataFrame(added)], ignore_index=True)
+
+
+def region_table(df: pd.DataFrame, params) -> pd.DataFrame:
+    """The grid rows of an acquisition table as the region metrics count them: ray samples
+    left out, and a refined grid (params ``refine_coarse_step_m``) filled in
+    (`refined_region_table`)."""
+    rows = grid_rows(df)
+    coarse = params.get("refine_coarse_step_m")
+    if coarse is None:
+        return rows
+    step = grid_steps_m(params["grid_step_m"])[0]
+    return refined_region_table(
+        rows, float(params.get("grid_x0_m", 0.0)), float(params.get("grid_y0_m", 0.0)), step,
+        float(coarse),
+    )  # fmt: skip
+
+
+def bisection_reach_m(df: pd.DataFrame, angle_deg: float) -> float | None:
+    """The reach of one slice along one ray, from its bisection samples (Sec. IV-A, Fig. 7).
+
+    A radius is a success when at least half of its trials succeeded; the reach is the
+    largest successful radius (`harness.runs.sampling.ray_reach_from_samples`), 0 when none
+    succeeded.
+
+    Args:
+        df: Ray samples of one engine and condition (and mass, pump scale, tilt).
+        angle_deg: The ray [deg].
+
+    Returns:
+        The reach [m]; None when the table has no samples on that ray.
+    """
+    if df.empty or RAY_ANGLE_COLUMN not in df.columns:
+        return None
+    angles = pd.to_numeric(df[RAY_ANGLE_COLUMN], errors="coerce").to_numpy(dtype=float)
+    rows = df[np.isclose(angles, angle_deg, rtol=0.0, atol=1e-9)]
+    if rows.empty:
+        return None
+    frame = pd.DataFrame(
+        {"r": np.round(rows[RAY_RADIUS_COLUMN].to_numpy(dtype=float), _DECIMALS),
+         "ok": _success(rows).astype(float)}
+    )  # fmt: skip
+    per_radius = frame.groupby("r", sort=True)["ok"].mean()
+    return ray_reach_from_samples({float(r): bool(v >= 0.5) for r, v in per_radius.items()})
