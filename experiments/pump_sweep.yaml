@@ -14,6 +14,8 @@ sweep:
     x_m: {start: 0.0, stop: 0.14, step: 0.01}
     y_m: {start: 0.0, stop: 0.12, step: 0.01}
     mirror_x: true
+    # The boundary searched from a 4 cm lattice down to 1 cm (harness.runs.sampling).
+    refine: {coarse_step_m: 0.04}
   mass_kg: [0.1, 0.5, 1.0, 2.0, 5.0, 10.0]
   pump_scale: [1.0, 2.0, 5.0, 10.0]
 claims:
@@ -25,11 +27,14 @@ tags: [paper, acquisition]
 profiles:
   quick:
     sweep:
-      grid: {x_m: {start: 0.0, stop: 0.12, step: 0.04}, y_m: {start: 0.0, stop: 0.08, step: 0.04}}
+      grid:
+        x_m: {start: 0.0, stop: 0.12, step: 0.04}
+        y_m: {start: 0.0, stop: 0.08, step: 0.04}
+        refine: {coarse_step_m: 0.08}
       mass_kg: [0.1, 1.0, 10.0]
       pump_scale: [1.0, 5.0]
   ci:
     sweep:
-      grid: {x_m: {start: 0.0, stop: 0.12, step: 0.04}, y_m: {start: 0.0, stop: 0.08, step: 0.04}}
+      grid: {x_m: {start: 0.0, stop: 0.12, step: 0.04}, y_m: {start: 0.0, stop: 0.08, step: 0.04}, refine: null}
       mass_kg: [1.0]
       pump_scale: [1.0, 5.0]

@@ -32,6 +32,6 @@ claims:
 tags: [paper, acquisition]
 profiles:
   quick:
-    sweep: {grid: {x_m: {start: 0.0, stop: 0.14, step: 0.02}, y_m: {start: 0.0, stop: 0.12, step: 0.02}, refine: null}}
+    sweep: {grid: {x_m: {start: 0.0, stop: 0.12, step: 0.02}, y_m: {start: 0.0, stop: 0.08, step: 0.02}}}
   ci:
     sweep: {grid: {x_m: {start: 0.0, stop: 0.12, step: 0.04}, y_m: {start: 0.0, stop: 0.08, step: 0.04}, refine: null}}

@@ -14,6 +14,8 @@ sweep:
     x_m: {start: 0.0, stop: 0.14, step: 0.01}
     y_m: {start: 0.0, stop: 0.12, step: 0.01}
     mirror_x: true
+    # The boundary searched from a 4 cm lattice down to 1 cm (harness.runs.sampling).
+    refine: {coarse_step_m: 0.04}
   tilt_deg: [0.0, 5.0]
 claims:
   - tilt_5deg.suction_gain_pct_aligned
@@ -25,7 +27,10 @@ tags: [paper, acquisition]
 profiles:
   quick:
     sweep:
-      grid: {x_m: {start: 0.0, stop: 0.12, step: 0.03}, y_m: {start: 0.0, stop: 0.09, step: 0.03}}
+      grid:
+        x_m: {start: 0.0, stop: 0.12, step: 0.04}
+        y_m: {start: 0.0, stop: 0.08, step: 0.04}
+        refine: {coarse_step_m: 0.08}
   ci:
     sweep:
-      grid: {x_m: {start: 0.0, stop: 0.12, step: 0.04}, y_m: {start: 0.0, stop: 0.08, step: 0.04}}
+      grid: {x_m: {start: 0.0, stop: 0.12, step: 0.04}, y_m: {start: 0.0, stop: 0.08, step: 0.04}, refine: null}

@@ -15,10 +15,10 @@ grid's range. Each next round (`next_region_points`):
   the range it was given;
 * subdivides every leaf cell of the quadtree whose closed boundary holds both classes (its
   corners, or a point a neighbour's refinement put on its edge), sampling its centre and its
-  edge midpoints, down to cells of one step. A cell smaller than a coarse cell samples only
-  the midpoints of the edges whose two ends disagree; the midpoint of an edge whose ends
-  agree takes their class (edges classified by their ends, the cell rule below applied to an
-  edge), which saves about a quarter of the trials.
+  edge midpoints, down to cells of one step. A cell of two steps (finer than a coarse cell)
+  samples only the midpoints of the edges whose two ends disagree; the midpoint of an edge
+  whose ends agree takes their class (edges classified by their ends, the cell rule below
+  applied to an edge of two steps), which saves about a quarter of the trials.
 
 The search ends when no cell disagrees and no success touches a growing edge.
 `classify_region` then gives every lattice point inside the lattice a class: the sampled
@@ -26,15 +26,15 @@ points their own, an inferred midpoint its ends', every other point the common c
 corners of the smallest known cell holding it (**cells classified by their corners**, not
 marching squares). So the refined region is counted exactly as the dense grid counts its
 points; the two differ only where a feature of the region fits between the samples of a cell
-whose corners agree, or crosses only the middle of a short edge whose ends agree.
+whose corners agree, or is one step wide and crosses a two-step edge whose ends agree.
 
 Limitation (measured by `tests/harness/test_sampling.py` on a synthetic oracle): an island
 of success, or a hole, that touches no sampled point of the coarse lattice is missed
-entirely when it is smaller than the coarse step, and a spur that leaves the region through
-the middle of an edge whose ends agree is missed beyond it. The oracle (an ellipse with a
-hole, a 15 mm spur and a 15 mm island, at 5 mm) is found exactly from a 20 mm coarse lattice
-with 0.31x the dense trials; from 40 mm with 0.23x, where the island, which touches no 40 mm
-point, is lost (3 % of the area).
+entirely when it is smaller than the coarse step, and a spur one step wide that leaves the
+region through the middle of a two-step edge whose ends agree is missed beyond it. The
+oracle (an ellipse with a hole, a 15 mm spur and a 15 mm island, at 5 mm) is found exactly
+from a 20 mm coarse lattice with 0.31x the dense trials; from 40 mm with 0.27x, where the
+island, which touches no 40 mm point, is lost (3 % of the area).
 
 Rays (Sec. IV-A, Fig. 7): `next_ray_radius` bisects the distance along a ray from the palm
 centre for the reach of the region: ``r = 0`` (touching the palm) is taken as inside and
@@ -177,7 +177,7 @@ def _known(samples: Mapping[Point, bool], split, coarse: int) -> dict[Point, boo
     """The samples plus the edge midpoints a subdivision inferred (module docstring)."""
     known = dict(samples)
     for i0, j0, size in split:  # parents first: a cell's corners are known before its edges
-        if size >= coarse:
+        if size != 2 or size >= coarse:
             continue
         for mid, a, b in _edges(i0, j0, size):
             if mid not in known and a in known and known[a] == known.get(b):
@@ -237,7 +237,7 @@ def next_region_points(lattice: RegionLattice, samples: Mapping[Point, bool]) ->
             h = size // 2
             new.add((i0 + h, j0 + h))
             for mid, a, b in _edges(i0, j0, size):
-                if size >= s or known.get(a) != known.get(b):
+                if size != 2 or size >= s or known.get(a) != known.get(b):
                     new.add(mid)
     return sorted(p for p in new if p not in known)
 

@@ -28,7 +28,8 @@ def pvc_table(engine="mujoco", suction_rows=4, version="1.0", n=6, no_hydro_rows
     """A pvc_tube_grid table: no_hydro 2 x 3 block, drag 3 x 3, drag+suction 3 x `suction_rows`.
 
     Mirrored areas: 9, 15 and 5 x suction_rows cells; gain 100 (5 r - 15) / 15 %. The far
-    corner cell is a miss; the hand closes empty (missed, pushed away) in 1.0 s.
+    corner cell is a miss; the hand closes empty (missed, pushed away) in 1.0 s. Ray samples
+    on top (not grid cells): reach 2, 3 and 4 cm along both rays.
     """
     blocks = {"no_hydro": (2, no_hydro_rows), "drag": (3, 3), "drag_suction": (3, suction_rows)}
     rows = []
@@ -55,6 +56,33 @@ def pvc_table(engine="mujoco", suction_rows=4, version="1.0", n=6, no_hydro_rows
                     "solver_settings_json": json.dumps({"solver": "x"}),
                     "trial_key": f"{engine}{condition}{i}{j}",
                     "trial_order": len(rows),
+                }
+            )
+    # Bisection samples along the 12 and 30 degree rays (sweep.rays): the reach grows from no
+    # hydrodynamics (2 cm) to drag (3 cm) to drag + suction (4 cm).
+    reach = {"no_hydro": 0.02, "drag": 0.03, "drag_suction": 0.04}
+    for condition, angle in itertools.product(blocks, (12.0, 30.0)):
+        for radius in (0.01, reach[condition], reach[condition] + 0.005):
+            ok = radius <= reach[condition]
+            rows.append(
+                {
+                    "engine": engine,
+                    "condition": condition,
+                    "x_m": round(radius * math.cos(math.radians(angle)), 9),
+                    "y_m": round(radius * math.sin(math.radians(angle)), 9),
+                    "object_mass_kg": 0.11,
+                    "tilt_deg": 0.0,
+                    "pump_scale": 1.0,
+                    "success": ok,
+                    "outcome": "power_grasp" if ok else "pushed_away",
+                    "closing_time_s": 0.7 if ok else 1.0,
+                    "peak_drag_n": 0.01,
+                    "engine_version": version,
+                    "solver_settings_json": json.dumps({"solver": "x"}),
+                    "trial_key": f"{engine}{condition}ray{angle:g}_{radius:g}",
+                    "trial_order": len(rows),
+                    "ray_angle_deg": angle,
+                    "ray_radius_m": radius,
                 }
             )
     return pd.DataFrame(rows)

@@ -4,7 +4,7 @@ The oracle is a known region on the PVC tube's 5 mm lattice (x 0-14 cm mirrored,
 an ellipse touching the palm, with a hole, a spur narrower than the coarse step, and a small
 island away from it. Measured here (and stated in `harness.runs.sampling`): from a 40 mm
 coarse lattice the search finds the region exactly except the 15 mm island, which no coarse
-point touches (3 % of the area), with 0.23x the dense grid's trials; from 20 mm it finds all
+point touches (3 % of the area), with 0.27x the dense grid's trials; from 20 mm it finds all
 of it with 0.31x.
 """
 
@@ -84,7 +84,7 @@ def test_search_finds_the_oracle_with_fewer_trials_than_the_dense_grid(coarse):
     area_found = weighted_area_m2(p for p, v in found.items() if v)
     assert abs(area_found - area_dense) / area_dense <= (0.0 if coarse == 4 else 0.03)
     ratio = len(samples) / len(truth)
-    assert ratio <= {4: 0.31, 8: 0.23}[coarse]
+    assert ratio <= {4: 0.31, 8: 0.28}[coarse]
     assert rounds == {4: 3, 8: 4}[coarse]  # the coarse round, then one per level
 
 
