@@ -22,6 +22,7 @@ from suctionbench.harness.scoring.metrics import (
     slice_rows,
     two_finger_cells,
 )
+from suctionbench.harness.scoring.metrics.regions import ray_rows, region_table
 from suctionbench.harness.scoring.report.canvas import _color, _new_figure, _not_run
 from suctionbench.harness.scoring.report.common import (
     _engines_of,
@@ -42,6 +43,8 @@ _OUTCOME_COLORS = (
     ("missed", "#f2f2f2"),
     ("diverged", "#000000"),
     ("error", "#c51bc5"),
+    ("inferred_inside", "#9dbbe6"),  # not sampled by a search: inside its sampled neighbours
+    ("inferred_outside", "#fbfbfb"),
 )
 _CONDITION_LABELS = {
     "no_hydro": "no hydrodynamics",
@@ -88,6 +91,9 @@ def _fig07(run: RunData, report: CheckReport) -> tuple[Figure, str]:
     df = _table(run, "pvc_tube_grid")
     params = _params(run, "pvc_tube_grid")
     step = _grid_step(params)
+    rays = ray_rows(df) if df is not None else None
+    if df is not None and step is not None:
+        df = region_table(df, params)
     if df is None or step is None:
         fig = _new_figure(7.5, 4.5)
         ax = fig.add_subplot()
@@ -115,6 +121,15 @@ def _fig07(run: RunData, report: CheckReport) -> tuple[Figure, str]:
                 _not_run(ax)
                 continue
             _draw_outcomes(ax, rows, mirror, step)
+            samples = slice_rows(rays[rays["engine"] == engine], condition=condition)
+            if not samples.empty:  # the bisection's trials (sweep.rays): filled where held
+                held = samples["success"].fillna(False).to_numpy(dtype=bool)
+                for sign in (1, -1) if mirror else (1,):
+                    x = sign * samples["x_m"].to_numpy() * 100
+                    y = samples["y_m"].to_numpy() * 100
+                    ax.scatter(x[held], y[held], s=6, c="k", zorder=3)
+                    ax.scatter(x[~held], y[~held], s=6, facecolors="none", edgecolors="k",
+                               linewidths=0.5, zorder=3)  # fmt: skip
             for angle in (12.0, 30.0):
                 a = math.radians(angle)
                 for sign in (1, -1) if mirror else (1,):
@@ -202,6 +217,8 @@ def _fig10(run: RunData, report: CheckReport) -> tuple[Figure, str]:
     df = _table(run, "pump_sweep")
     params = _params(run, "pump_sweep")
     step = _grid_step(params)
+    if df is not None and step is not None:
+        df = region_table(df, params)
     engines = _engines_of(df) if df is not None and step is not None else []
     fig = _new_figure(max(4.0 * len(engines), 7.5), 4.6)
     if not engines:
@@ -257,6 +274,8 @@ def _fig11(run: RunData, report: CheckReport) -> tuple[Figure, str]:
     df = _table(run, "tilt_5deg")
     params = _params(run, "tilt_5deg")
     step = _grid_step(params)
+    if df is not None and step is not None:
+        df = region_table(df, params)
     engines = _engines_of(df) if df is not None and step is not None else []
     fig = _new_figure(max(4.0 * len(engines), 7.5), 4.8)
     if not engines:
