@@ -1,6 +1,9 @@
 """Run an expanded experiment into a run directory: resume, execute, store, log, show progress.
 
-`run_records_to_store` is what `suctionbench run` does with one experiment's trial records:
+`run_plan_to_store` is what `suctionbench run` does with one experiment's plan, its rounds of
+trial records (`harness.runs.rounds`: one round for a fixed sweep, several for a region
+search or a ray bisection); `run_records_to_store` runs a list of records as one round. For
+each round it
 
 1. keys every record (`record_key`; duplicates run once, at their first position) and skips
    the keys the store already has for this experiment hash (resume; trials that ended in an
@@ -8,7 +11,10 @@
 2. runs the rest on the chosen executor (`harness.runs.executors`), each through `run_one`;
 3. writes each trial's part file as it arrives, and the frames of the recorded trials
    (`harness.logs.mcap.select_recorded`) to `log.mcap`, in this process only;
-4. finalizes `trials.parquet` and `run.json` and returns the table.
+4. asks the plan for the next round once every trial of this one has finished (from this
+   invocation's results and the stored parts only), and at the end finalizes
+   `trials.parquet` and `run.json` (sorted by round, then by order within the round) and
+   returns the table.
 
 MCAP on resume: an MCAP file cannot be appended to, so each invocation that records anything
 writes a new `log.mcap` (to a temporary file, moved into place when closed) holding the trials
