@@ -28,9 +28,9 @@ profiles:
   quick:
     sweep:
       grid:
-        x_m: {start: 0.0, stop: 0.12, step: 0.04}
-        y_m: {start: 0.0, stop: 0.08, step: 0.04}
-        refine: {coarse_step_m: 0.08}
+        x_m: {start: 0.0, stop: 0.12, step: 0.02}
+        y_m: {start: 0.0, stop: 0.08, step: 0.02}
+        refine: {coarse_step_m: 0.04}
       mass_kg: [0.1, 1.0, 10.0]
       pump_scale: [1.0, 5.0]
   ci:

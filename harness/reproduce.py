@@ -4,6 +4,12 @@ A reproduce run directory holds one sub-directory per paper experiment (each a c
 single-experiment run: `trials.parquet`, `run.json`, `log.mcap`), a top-level `run.json`
 naming them, and, at the end, `report.md` with its figures. Every step resumes: running the
 same command again skips the trials already done.
+
+Experiments share trials: a trial record is the whole input of its trial, so a record that an
+earlier experiment of the run already ran (the pump sweep's drag and 1x-pump regions are the
+mass sweep's, the tilt sweep's aligned ones its 100 g ones) has the same result. Its part
+file is linked into the later experiment's store (`share_parts`) and resumed there, not run
+again; the tables are the ones running it would give.
 """
 
 from __future__ import annotations
@@ -53,6 +59,45 @@ def run_experiment(
     )
 
 
+def share_parts(sources: list[tuple[Path, str]], target: Path, target_hash: str) -> int:
+    """Link the finished part files of earlier experiments into another experiment's store.
+
+    Args:
+        sources: ``(run directory, experiment hash)`` of each earlier experiment.
+        target: The run directory of the experiment about to run.
+        target_hash: Its experiment hash.
+
+    Returns:
+        How many part files were linked (those it already has are left alone).
+    """
+    import os
+    import shutil
+
+    from suctionbench.harness.runs.store import ERROR_SUFFIX, PART_SUFFIX, PARTS_DIR
+
+    dest_dir = target / PARTS_DIR / target_hash
+    linked = 0
+    for run_dir, experiment_hash in sources:
+        source_dir = run_dir / PARTS_DIR / experiment_hash
+        if not source_dir.is_dir() or source_dir == dest_dir:
+            continue
+        dest_dir.mkdir(parents=True, exist_ok=True)
+        for part in source_dir.iterdir():
+            name = part.name
+            finished = name.endswith(PART_SUFFIX) and not name.endswith(ERROR_SUFFIX)
+            if name.startswith(".") or not finished:
+                continue
+            dest = dest_dir / name
+            if dest.exists():
+                continue
+            try:
+                os.link(part, dest)
+            except OSError:  # a file system without hard links
+                shutil.copy2(part, dest)
+            linked += 1
+    return linked
+
+
 def reproduce(
     profile: str = "quick",
     engines=("mujoco", "pybullet", "dart"),
@@ -66,9 +111,13 @@ def reproduce(
     out_dir.mkdir(parents=True, exist_ok=True)
     start = time.perf_counter()
     experiments = {}
+    acquisitions: list[tuple[Path, str]] = []
     for name in PAPER_EXPERIMENTS:
         experiment = load_experiment(EXPERIMENTS_DIR / f"{name}.yaml", profile)
         print(f"[{name}] {experiment.paper}", file=sys.stderr)
+        if experiment.kind == "acquisition":
+            share_parts(acquisitions, out_dir / name, experiment.content_hash())
+            acquisitions.append((out_dir / name, experiment.content_hash()))
         run_experiment(
             experiment,
             out_dir / name,

@@ -245,3 +245,26 @@ def test_the_hash_of_an_experiment_without_searches_is_unchanged():
     assert data["sweep"].pop("rays") is None and data["sweep"]["grid"].pop("refine") is None
     old = hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()[:16]
     assert experiment.content_hash() == old
+
+
+def test_reproduce_shares_an_earlier_experiments_trials(tmp_path):
+    """A record an earlier experiment ran is linked in and resumed: the same table, no trial
+    run twice (`harness.reproduce.share_parts`)."""
+    from suctionbench.harness.reproduce import share_parts
+
+    run(oracle_plan(), tmp_path / "first", workers=1)  # drag and drag_suction, hash "ho"
+    linked = share_parts([(tmp_path / "first", "ho")], tmp_path / "second", "hs")
+    assert linked == len(list((tmp_path / "first" / "parts" / "ho").glob("*.parquet")))
+    calls = []
+
+    def counting_run(record, want_frames):
+        calls.append(record)
+        return oracle_run(record, want_frames)
+
+    plan = oracle_plan(conditions=("drag",))
+    shared = run_plan_to_store("oracle", "hs", plan, counting_run, tmp_path / "second",
+                               record="none", progress=False, workers=1)  # fmt: skip
+    assert calls == []
+    fresh = run(oracle_plan(conditions=("drag",)), tmp_path / "fresh", workers=1)
+    pd.testing.assert_frame_equal(deterministic(shared), deterministic(fresh))
+    assert share_parts([(tmp_path / "first", "ho")], tmp_path / "second", "hs") == 0
