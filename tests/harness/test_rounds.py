@@ -218,7 +218,20 @@ def test_a_refined_grid_samples_the_dense_grid_points_and_rays_on_top():
 
 
 def test_refine_and_rays_are_validated(tmp_path):
-    base = (EXPERIMENTS_DIR / "tilt_5deg.yaml").read_text()  # 1 cm grid, mirrored
+    base = """schema_version: 1
+name: refined_sphere
+description: A sphere's region, to validate the adaptive options against.
+paper: not in the paper
+kind: acquisition
+engines: [mujoco]
+object: {shape: sphere, diameter_m: 0.05, mass_kg: 0.04, buoyancy: neutral}
+conditions: [drag, drag_suction]
+sweep:
+  grid:
+    x_m: {start: 0.0, stop: 0.12, step: 0.01}
+    y_m: {start: 0.0, stop: 0.10, step: 0.01}
+    mirror_x: true
+"""
 
     def problems(extra: str) -> str:
         path = tmp_path / "exp.yaml"
