@@ -65,11 +65,6 @@ def lattice_coordinate_m(start_m: float, step_m: float, index: int) -> float:
     return round(start_m + index * step_m, _DECIMALS)
 
 
-def lattice_index(start_m: float, step_m: float, value_m: float) -> int:
-    """The lattice index of a coordinate (the nearest one)."""
-    return int(round((float(value_m) - start_m) / step_m))
-
-
 @dataclass(frozen=True)
 class RegionLattice:
     """The lattice a region is searched on.
@@ -108,11 +103,6 @@ class RegionLattice:
             lattice_coordinate_m(self.x0_m, self.step_m, i),
             lattice_coordinate_m(self.y0_m, self.step_m, j),
         )
-
-    def point(self, x_m: float, y_m: float) -> Point:
-        """The lattice point of a sampled (x, y)."""
-        i = lattice_index(self.x0_m, self.step_m, x_m)
-        return i, lattice_index(self.y0_m, self.step_m, y_m)
 
     def initial_points(self) -> list[Point]:
         """Round 0: the coarse lattice covering the grid's range (x outer, y inner)."""
