@@ -9,14 +9,19 @@ engines: [mujoco, pybullet, dart, klampt]
 object: {shape: cylinder, diameter_m: 0.06, length_m: 0.1, mass_kg: 0.1, buoyancy: neutral, material: acrylic}
 conditions: [drag, drag_suction]
 timing: {timestep_s: 0.001, close_time_s: 1.0, hold_time_s: 0.5}
-# The grid reaches x = 18 cm (20 cm for the stronger pumps) and y = 12 cm: the PVC tube's
-# region reaches x = 14 cm near the palm, and a grid ending at a region's edge cuts it
-# (harness.scoring.truncation: its area and gain claims are then not scored).
+# The refined profiles search the boundary from a 4 cm lattice and grow it past the range
+# wherever the region touches its edge (harness.runs.sampling), so their range only seeds the
+# search. The ci profile samples a fixed 4 cm grid, wide enough that no region reaches its
+# edge: x to 20 cm (the PVC tube's region reaches x = 14 cm near the palm, the stronger
+# pumps farther) and y to 12 cm (harness.scoring.truncation scores a cut region's claims
+# not_run).
 sweep:
   grid:
-    x_m: {start: 0.0, stop: 0.2, step: 0.01}
-    y_m: {start: 0.0, stop: 0.14, step: 0.01}
+    x_m: {start: 0.0, stop: 0.14, step: 0.01}
+    y_m: {start: 0.0, stop: 0.12, step: 0.01}
     mirror_x: true
+    # The boundary searched from a 4 cm lattice down to 1 cm (harness.runs.sampling).
+    refine: {coarse_step_m: 0.04}
   mass_kg: [0.1, 0.5, 1.0, 2.0, 5.0, 10.0]
   pump_scale: [1.0, 2.0, 5.0, 10.0]
 # DART's default Dantzig solver holds only 0.8-0.9 of the set mu with two contacts on a free
@@ -34,11 +39,14 @@ tags: [paper, acquisition]
 profiles:
   quick:
     sweep:
-      grid: {x_m: {start: 0.0, stop: 0.2, step: 0.04}, y_m: {start: 0.0, stop: 0.12, step: 0.04}}
+      grid:
+        x_m: {start: 0.0, stop: 0.12, step: 0.02}
+        y_m: {start: 0.0, stop: 0.08, step: 0.02}
+        refine: {coarse_step_m: 0.04}
       mass_kg: [0.1, 1.0, 10.0]
       pump_scale: [1.0, 5.0]
   ci:
     sweep:
-      grid: {x_m: {start: 0.0, stop: 0.2, step: 0.04}, y_m: {start: 0.0, stop: 0.12, step: 0.04}}
+      grid: {x_m: {start: 0.0, stop: 0.2, step: 0.04}, y_m: {start: 0.0, stop: 0.12, step: 0.04}, refine: null}
       mass_kg: [1.0]
       pump_scale: [1.0, 5.0]

@@ -11,14 +11,18 @@ conditions: [drag, drag_suction]
 timing: {timestep_s: 0.001, close_time_s: 1.0, hold_time_s: 0.5}
 # Not mirrored: the hand is symmetric only under a half turn about y, which maps a +5 deg tilt
 # at -x onto a -5 deg tilt at +x, so the full x range is swept.
-# The grid reaches x = 18 cm (20 cm for the stronger pumps) and y = 12 cm: the PVC tube's
-# region reaches x = 14 cm near the palm, and a grid ending at a region's edge cuts it
-# (harness.scoring.truncation: its area and gain claims are then not scored).
+# The refined profiles search the boundary from a 4 cm lattice and grow it past the range
+# wherever the region touches its edge (harness.runs.sampling), so their range only seeds the
+# search. The ci profile samples a fixed 4 cm grid, wide enough that no region reaches its
+# edge: x from -16 to 16 cm (the PVC tube's region reaches x = 14 cm near the palm) and y
+# to 12 cm (harness.scoring.truncation scores a cut region's claims not_run).
 sweep:
   grid:
-    x_m: {start: -0.18, stop: 0.18, step: 0.01}
+    x_m: {start: -0.14, stop: 0.14, step: 0.01}
     y_m: {start: 0.0, stop: 0.12, step: 0.01}
     mirror_x: false
+    # The boundary searched from a 4 cm lattice down to 1 cm (harness.runs.sampling).
+    refine: {coarse_step_m: 0.04}
   tilt_deg: [0.0, 5.0]
 # DART's default Dantzig solver holds only 0.8-0.9 of the set mu with two contacts on a free
 # body (experiments/triangle_pinch.yaml); a grasp holds the object by many contacts, so the
@@ -36,7 +40,10 @@ tags: [paper, acquisition]
 profiles:
   quick:
     sweep:
-      grid: {x_m: {start: -0.18, stop: 0.18, step: 0.03}, y_m: {start: 0.0, stop: 0.12, step: 0.03}}
+      grid:
+        x_m: {start: -0.12, stop: 0.12, step: 0.02}
+        y_m: {start: 0.0, stop: 0.08, step: 0.02}
+        refine: {coarse_step_m: 0.04}
   ci:
     sweep:
-      grid: {x_m: {start: -0.16, stop: 0.16, step: 0.04}, y_m: {start: 0.0, stop: 0.12, step: 0.04}}
+      grid: {x_m: {start: -0.16, stop: 0.16, step: 0.04}, y_m: {start: 0.0, stop: 0.12, step: 0.04}, refine: null}

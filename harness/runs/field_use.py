@@ -45,6 +45,7 @@ FIELD_USE: dict[str, frozenset[str]] = {
             "sweep.mass_kg",
             "sweep.pump_scale",
             "sweep.tilt_deg",
+            "sweep.rays",
             "solver",
         }
         | _SUCTION

@@ -375,11 +375,14 @@ def load_published(path: str | os.PathLike[str] | None = None) -> PublishedResul
     - pvc_tube_grid: area_none_m2, area_drag_m2, area_drag_suction_m2, suction_gain_pct,
       drag_gain_pct, closing_time_s, max_fingertip_speed_ms, max_object_reynolds,
       ray_reach_drag_12deg_m, ray_reach_drag_suction_12deg_m, ray_reach_drag_30deg_m,
-      ray_reach_drag_suction_30deg_m.
+      ray_reach_drag_suction_30deg_m, ray_reach_none_12deg_m, ray_reach_none_30deg_m.
     - mass_sweep: area_no_suction_m2_vs_mass, area_suction_m2_vs_mass,
       suction_gain_pct_vs_mass, suction_gain_pct_at_10kg, suction_gain_pct_at_1kg,
       max_suction_gain_pct_above_2kg, min_suction_gain_pct_below_1kg, area_ratio_50g_to_100g,
-      suction_gain_pct_diff_50g_to_100g, max_drag_to_inertia_ratio_at_100g.
+      suction_gain_pct_diff_50g_to_100g, max_drag_to_inertia_ratio_at_100g,
+      ray_reach_drag_12deg_at_10kg_m, ray_reach_drag_suction_12deg_at_10kg_m,
+      ray_reach_drag_30deg_at_10kg_m, ray_reach_drag_suction_30deg_at_10kg_m,
+      ray_reach_suction_change_12deg_at_10kg_m, ray_reach_suction_change_30deg_at_10kg_m.
     - pump_sweep: suction_gain_pct_vs_pump_scale, sensitivity_vs_mass_linear_r2,
       most_sensitive_mass_kg, suction_gain_pct_at_10kg_max_scale.
     - tilt_5deg: suction_gain_pct_aligned, suction_gain_pct_tilted,

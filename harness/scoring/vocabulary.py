@@ -37,6 +37,8 @@ METRICS: Mapping[str, Mapping[str, str]] = {
         "ray_reach_drag_suction_12deg_m": "same with drag and suction [m]",
         "ray_reach_drag_30deg_m": "farthest success along the 30 deg ray, drag only [m]",
         "ray_reach_drag_suction_30deg_m": "same with drag and suction [m]",
+        "ray_reach_none_12deg_m": "farthest success along the 12 deg ray, no hydrodynamics [m]",
+        "ray_reach_none_30deg_m": "farthest success along the 30 deg ray, no hydrodynamics [m]",
     },
     "mass_sweep": {
         "area_no_suction_m2_vs_mass": "largest successive step of the no-suction area as mass "
@@ -51,6 +53,13 @@ METRICS: Mapping[str, Mapping[str, str]] = {
         "area_ratio_50g_to_100g": "no-suction area at 50 g / at 100 g [1]",
         "suction_gain_pct_diff_50g_to_100g": "gain(50 g) - gain(100 g) [%]",
         "max_drag_to_inertia_ratio_at_100g": "peak |F_drag| / peak |m a| at 100 g [1]",
+        "ray_reach_drag_12deg_at_10kg_m": "reach along the 12 deg ray at 10 kg, drag only [m]",
+        "ray_reach_drag_suction_12deg_at_10kg_m": "same with drag and suction [m]",
+        "ray_reach_drag_30deg_at_10kg_m": "reach along the 30 deg ray at 10 kg, drag only [m]",
+        "ray_reach_drag_suction_30deg_at_10kg_m": "same with drag and suction [m]",
+        "ray_reach_suction_change_12deg_at_10kg_m": "|reach with suction - without| along the "
+        "12 deg ray at 10 kg [m]",
+        "ray_reach_suction_change_30deg_at_10kg_m": "same along the 30 deg ray [m]",
     },
     "pump_sweep": {
         "suction_gain_pct_vs_pump_scale": "smallest successive step of the mass-averaged gain "

@@ -39,10 +39,15 @@ def test_a_required_claim_whose_trials_are_removed_fails_naming_it(tmp_path):
     table = two_engine_table()
     complete = write_single(tmp_path / "complete", table)
     assert check_run(complete).exit_code == 0
-    # Without the no-hydrodynamics trials, the drag gain (required) cannot be measured.
+    # Without the no-hydrodynamics trials, the drag gain and the drag reach along both rays
+    # (required) cannot be measured.
     run = write_single(tmp_path / "run", table[table["condition"] != "no_hydro"])
     report = check_run(run)
-    assert {r.claim for r in report.blocking()} == {"pvc_tube_grid.drag_gain_pct"}
+    assert {r.claim for r in report.blocking()} == {
+        "pvc_tube_grid.drag_gain_pct",
+        "pvc_tube_grid.ray_12deg_drag_reach",
+        "pvc_tube_grid.ray_30deg_drag_reach",
+    }
     assert {r.verdict for r in report.blocking()} == {"not_run"}
     code, text = _output(run, baselines_dir=None)
     assert code == 1

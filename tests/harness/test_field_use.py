@@ -17,6 +17,7 @@ import yaml
 from suctionbench.harness.paths import EXPERIMENTS_DIR
 from suctionbench.harness.runs.experiments import expand, experiment_params
 from suctionbench.harness.runs.field_use import FIELD_USE, METADATA
+from suctionbench.harness.runs.rounds import experiment_plan
 from suctionbench.harness.runs.schema import Experiment, ExperimentError, load_experiment
 from suctionbench.harness.trials.records import record_key
 
@@ -68,6 +69,7 @@ CHANGES: dict[str, dict[str, Any]] = {
     "sweep.friction_states": {"sweep": {"friction_states": ["static"]}},
     "sweep.gap_m": {"sweep": {"gap_m": {"start": 0.001, "stop": 0.002, "step": 0.001}}},
     "sweep.mu": {"sweep": {"mu": [0.7]}},
+    "sweep.rays": {"sweep": {"rays": {"angles_deg": [20.0]}}},
     "sweep.seeds": {"sweep": {"seeds": [1]}},
     "conditions": {"conditions": ["drag"]},
     "solver": {"solver": {"mujoco": {"iterations": 50}}},
@@ -124,8 +126,15 @@ def _load(tmp_path, data: dict):
 
 
 def _footprint(exp) -> tuple:
+    """The expanded records, the first round of the run's plan (where the ray and refined
+    region searches start: `harness.runs.rounds`) and the scoring parameters."""
     records = expand(exp)
-    return tuple(record_key(r) for r in records), tuple(sorted(experiment_params(exp).items()))
+    first_round = experiment_plan(exp).next_round({})
+    return (
+        tuple(record_key(r) for r in records),
+        tuple(record_key(r) for r in first_round),
+        tuple(sorted(experiment_params(exp).items())),
+    )
 
 
 def test_every_schema_field_is_walked():

@@ -57,7 +57,7 @@ BAD = {
         "engines: unknown engine 'gazebo'",
     ),
     "mirror_with_tilt": (
-        GOOD.replace("    mirror_x: true\n", "    mirror_x: true\n  tilt_deg: [0.0, 5.0]\n"),
+        GOOD.replace("  rays: {", "  tilt_deg: [0.0, 5.0]\n  rays: {", 1),
         "sweep.grid.mirror_x: a tilt of 5 deg at -x is a tilt of -5 deg at +x",
     ),
     "field_with_no_effect": (
@@ -105,9 +105,10 @@ def test_profiles_change_the_sweep_and_the_hash():
     paper = load_experiment(EXPERIMENTS_DIR / "pvc_tube_grid.yaml", "paper")
     assert paper.sweep.grid.x_m.step == 0.005 and quick.sweep.grid.x_m.step == 0.02
     assert quick.content_hash() != paper.content_hash()
-    # 5 mm grid, x in [0, 0.18] mirrored (37 columns: the region reaches 14 cm, issue 9),
-    # y in [0, 0.12] (25 rows), 3 conditions.
-    assert len(expand(paper, engines=["mujoco"])) == 37 * 25 * 3
+    # The dense 5 mm grid the search refines to: x in [0, 0.14] mirrored (29 columns; the
+    # search grows past it where a region reaches its edge), y in [0, 0.12] (25 rows), 3
+    # conditions.
+    assert len(expand(paper, engines=["mujoco"])) == 29 * 25 * 3
 
 
 def test_expansion_is_pure_and_ordered():
