@@ -58,6 +58,10 @@ Defaults (`DEFAULT_SOLVER`), one line each:
     * `max_contacts` 20, `error_reduction_parameter` 0.95: Klamp't's defaults (contacts per
       step after k-means clustering, per object pair and summed over the robot; ERP);
     * `random_seed` 0: the seed set before each episode;
+    * `contact_stiffness_n_per_m`, `contact_damping_ns_per_m` inf: rigid contacts (ODE's
+      ERP/CFM from Klamp't's kStiffness/kDamping); finite values make every link and free
+      body's surface a spring-damper (terrains stay rigid, so a contact with a fixed body has
+      exactly these values; docs/contact_compliance.md);
     * the time step is the scene's, one ODE step per `simulate(dt)` (`setSimStep(dt)`).
 """
 
@@ -126,6 +130,8 @@ class KlamptAdapter:
         "max_contacts": 20,
         "error_reduction_parameter": 0.95,
         "random_seed": 0,
+        "contact_stiffness_n_per_m": math.inf,
+        "contact_damping_ns_per_m": math.inf,
     }
     """Solver settings; `solver=` overrides any of these keys (module docstring: why each)."""
 
@@ -285,8 +291,11 @@ class KlamptAdapter:
             entity = _HAND if name in self._link_names else name
             params = body.getSurface()
             params.kRestitution = 0.0
-            params.kStiffness = math.inf
-            params.kDamping = math.inf
+            if name in self._terrains:
+                params.kStiffness = params.kDamping = math.inf
+            else:
+                params.kStiffness = float(s["contact_stiffness_n_per_m"])
+                params.kDamping = float(s["contact_damping_ns_per_m"])
             self._surfaces.setdefault(entity, []).append((body, params))
         self._apply_friction()
         self._force_bodies = {n: self._bodies[self._carrier[n][0]] for n in self._link_names}

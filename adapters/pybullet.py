@@ -44,7 +44,10 @@ Defaults (`DEFAULT_SOLVER`; the time step always comes from the scene):
     * `use_split_impulse` False: Bullet drops the split position correction for multibodies,
       so a joint driven more than 0.04 rad past its limit stayed there (1.67 rad for a
       1.6 rad limit); without it the limit's ERP brings it back within ~20 steps;
-    * `max_joint_velocity_rads` 1e6: Bullet's joint speed clamp, effectively off.
+    * `max_joint_velocity_rads` 1e6: Bullet's joint speed clamp, effectively off;
+    * `contact_stiffness_n_per_m`, `contact_damping_ns_per_m` None: Bullet's rigid contacts
+      (ERP correction); set together, a spring-damper contact on every hand link and free body
+      (`_apply_contact_compliance`; docs/contact_compliance.md).
 """
 
 from __future__ import annotations
@@ -81,6 +84,8 @@ _ENGINE_KEYS = {
     "deterministic_overlapping_pairs": "deterministicOverlappingPairs",
     "use_split_impulse": "useSplitImpulse",
     "max_joint_velocity_rads": None,
+    "contact_stiffness_n_per_m": None,
+    "contact_damping_ns_per_m": None,
 }
 
 
@@ -95,10 +100,21 @@ class PybulletAdapter(AdapterBase):
         "deterministic_overlapping_pairs": True,
         "use_split_impulse": False,
         "max_joint_velocity_rads": 1e6,
+        "contact_stiffness_n_per_m": None,
+        "contact_damping_ns_per_m": None,
     }
 
     def __init__(self, solver: dict[str, Any] | None = None):
         super().__init__(solver)
+        stiffness = self._solver["contact_stiffness_n_per_m"]
+        damping = self._solver["contact_damping_ns_per_m"]
+        if (stiffness is None) != (damping is None):
+            raise ValueError(
+                "contact_stiffness_n_per_m and contact_damping_ns_per_m are set together "
+                "(Bullet uses neither without the other)"
+            )
+        if stiffness is not None and not (float(stiffness) > 0.0 and float(damping) >= 0.0):
+            raise ValueError("contact_stiffness_n_per_m must be > 0, contact_damping_ns_per_m >= 0")
         self._cid = pybullet.connect(pybullet.DIRECT)
         self._steps = 0
         self._dt = 0.0
@@ -179,7 +195,29 @@ class PybulletAdapter(AdapterBase):
 
         self._entity_mu: dict[str, float] = {}
         self._apply_friction()
+        self._apply_contact_compliance(scene)
         self._bind_calls()
+
+    def _apply_contact_compliance(self, scene: Scene) -> None:
+        """Bullet's spring-damper contact (`changeDynamics(contactStiffness, contactDamping)`)
+        on every hand link and free body; fixed bodies keep Bullet's rigid default, so a contact
+        with a fixed body has exactly this stiffness (two compliant bodies combine in series:
+        1 / (1/k_a + 1/k_b); their damping adds)."""
+        stiffness = self._solver["contact_stiffness_n_per_m"]
+        if stiffness is None:
+            return  # Bullet's default: rigid contacts corrected by the ERP
+        damping = float(self._solver["contact_damping_ns_per_m"])
+        targets = [(self._body_uid[b.name], -1) for b in scene.bodies if not b.fixed]
+        if self._hand >= 0:
+            targets += [(self._hand, link) for link in self._link_index.values()]
+        for uid, link in targets:
+            pybullet.changeDynamics(
+                uid,
+                link,
+                contactStiffness=float(stiffness),
+                contactDamping=damping,
+                physicsClientId=self._cid,
+            )
 
     def _load_hand(self, scene: Scene) -> None:
         pb, cid = pybullet, self._cid

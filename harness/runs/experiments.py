@@ -45,9 +45,23 @@ def run_pinch_map_point(point: PinchMapPoint) -> dict[str, Any]:
     }
 
 
-def _solver(exp: Experiment, engine: str) -> tuple[tuple[str, Any], ...]:
-    settings = exp.solver.get(engine, {})
-    return tuple(sorted((k, tuple(v) if isinstance(v, list) else v) for k, v in settings.items()))
+def _frozen(value: Any) -> Any:
+    return tuple(value) if isinstance(value, list) else value
+
+
+def _solvers(exp: Experiment, engine: str) -> list[tuple[tuple[str, Any], ...]]:
+    """The solver overrides of `engine`'s trials: the contact profile's (`exp.contact`), then
+    the experiment's `solver:` over them, then one point per combination of `sweep.solver`."""
+    from suctionbench.adapters.contact_profiles import contact_settings
+
+    base = {**contact_settings(exp.contact, engine), **exp.solver.get(engine, {})}
+    swept = (exp.sweep.solver or {}).get(engine, {})
+    keys = sorted(swept)
+    points = []
+    for values in itertools.product(*(swept[k] for k in keys)):
+        settings = {**base, **dict(zip(keys, values, strict=True))}
+        points.append(tuple(sorted((k, _frozen(v)) for k, v in settings.items())))
+    return points
 
 
 def _object_params(exp: Experiment):
@@ -102,9 +116,8 @@ def _acquisition(exp: Experiment, engines: list[str]) -> list:
     for engine, condition in itertools.product(engines, exp.conditions):
         # Without suction the pump is irrelevant: one pump scale only (the baseline of all).
         cond_scales = scales if condition == "drag_suction" else [1.0]
-        solver = _solver(exp, engine)
-        for mass, scale, tilt, x, y, seed in itertools.product(
-            masses, cond_scales, tilts, xs, ys, exp.sweep.seeds
+        for solver, mass, scale, tilt, x, y, seed in itertools.product(
+            _solvers(exp, engine), masses, cond_scales, tilts, xs, ys, exp.sweep.seeds
         ):
             records.append(
                 AcquisitionTrial(
@@ -153,10 +166,11 @@ def _suction_curve(exp: Experiment, engines: list[str]) -> list:
             density_kgm3=exp.medium.density_kgm3,
             timestep_s=exp.timing.timestep_s,
             seed=seed,
-            solver=_solver(exp, engine),
+            solver=solver,
         )
-        for engine, gap, seed in itertools.product(
-            engines, exp.sweep.gap_m.values(), exp.sweep.seeds
+        for engine in engines
+        for solver, gap, seed in itertools.product(
+            _solvers(exp, engine), exp.sweep.gap_m.values(), exp.sweep.seeds
         )
     ]
 
@@ -173,11 +187,12 @@ def _friction(exp: Experiment, engines: list[str]) -> list:
             ramp_rate_ns=exp.timing.ramp_rate_ns,
             timestep_s=exp.timing.timestep_s,
             seed=seed,
-            solver=_solver(exp, engine),
+            solver=solver,
             max_force_n=exp.pump.max_force_n,
         )
-        for engine, material, medium, seed in itertools.product(
-            engines,
+        for engine in engines
+        for solver, material, medium, seed in itertools.product(
+            _solvers(exp, engine),
             _axis(exp.sweep.materials, "acrylic"),
             _axis(exp.sweep.media, "water"),
             exp.sweep.seeds,
@@ -217,10 +232,41 @@ def _pinch(exp: Experiment, engines: list[str]) -> list:
             # the suction pulls the prism, its reaction is carried by the hand, not the pad.
             suction_reaction="ground",
             seed=seed,
-            solver=_solver(exp, engine),
+            solver=solver,
         )
-        for engine, condition, state, alpha, seed in itertools.product(
-            engines, exp.conditions, states, exp.sweep.vertex_angle_deg, exp.sweep.seeds
+        for engine in engines
+        for solver, condition, state, alpha, seed in itertools.product(
+            _solvers(exp, engine), exp.conditions, states, exp.sweep.vertex_angle_deg,
+            exp.sweep.seeds,
+        )
+    ]
+
+
+def _contact_probe(exp: Experiment, engines: list[str]) -> list:
+    from suctionbench.harness.physics import Orifice
+    from suctionbench.harness.trials.contact_probe import ContactProbeTrial
+
+    orifice = Orifice.from_area(exp.orifice.area_mm2 * 1e-6, exp.orifice.pad_width_m)
+    return [
+        ContactProbeTrial(
+            engine=engine,
+            surface=surface,
+            normal_force_n=force,
+            max_flow_m3s=exp.pump.max_flow_lpm * 1e-3 / 60.0,
+            max_force_n=exp.pump.max_force_n,
+            orifice_diameter_m=orifice.diameter_m,
+            pad_width_m=orifice.pad_width_m,
+            density_kgm3=exp.medium.density_kgm3,
+            timestep_s=exp.timing.timestep_s,
+            seed=seed,
+            solver=solver,
+        )
+        for engine in engines
+        for solver, surface, force, seed in itertools.product(
+            _solvers(exp, engine),
+            _axis(exp.sweep.surfaces, "plate"),
+            _axis(exp.sweep.normal_force_n, exp.timing.normal_force_n),
+            exp.sweep.seeds,
         )
     ]
 
@@ -246,6 +292,7 @@ _EXPANDERS = {
     "friction": _friction,
     "pinch": _pinch,
     "pinch_map": _pinch_map,
+    "contact_probe": _contact_probe,
 }
 
 
@@ -274,6 +321,10 @@ def run_record(record, want_frames: bool = False) -> tuple[dict[str, Any], Any]:
         from suctionbench.harness.trials.friction import run_friction
 
         return run_friction(record).to_dict(), None
+    if kind == "ContactProbeTrial":
+        from suctionbench.harness.trials.contact_probe import run_contact_probe
+
+        return run_contact_probe(record).to_dict(), None
     if kind == "PinchTrial":
         from suctionbench.harness.trials.pinch import run_pinch
 

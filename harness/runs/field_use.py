@@ -18,6 +18,7 @@ others, validated with them; `kind` selects which trials there are)."""
 
 _GRID_SWEEP = {"sweep.grid", "sweep.seeds"}
 _SUCTION = {"pump.max_flow_lpm", "pump.max_force_n", "orifice.area_mm2", "orifice.pad_width_m"}
+_SOLVER = {"solver", "contact", "sweep.solver"}
 
 FIELD_USE: dict[str, frozenset[str]] = {
     "acquisition": frozenset(
@@ -45,8 +46,8 @@ FIELD_USE: dict[str, frozenset[str]] = {
             "sweep.mass_kg",
             "sweep.pump_scale",
             "sweep.tilt_deg",
-            "solver",
         }
+        | _SOLVER
         | _SUCTION
         | _GRID_SWEEP
     ),
@@ -60,8 +61,8 @@ FIELD_USE: dict[str, frozenset[str]] = {
             "sweep.materials",
             "sweep.media",
             "sweep.seeds",
-            "solver",
         }
+        | _SOLVER
     ),
     "pinch": frozenset(
         {
@@ -83,13 +84,26 @@ FIELD_USE: dict[str, frozenset[str]] = {
             "sweep.vertex_angle_deg",
             "sweep.friction_states",
             "sweep.seeds",
-            "solver",
         }
+        | _SOLVER
         | _SUCTION
     ),
     "suction_curve": frozenset(
         {"engines", "medium.density_kgm3", "timing.timestep_s", "sweep.gap_m", "sweep.seeds"}
-        | {"solver"}
+        | _SOLVER
+        | _SUCTION
+    ),
+    "contact_probe": frozenset(
+        {
+            "engines",
+            "medium.density_kgm3",
+            "timing.timestep_s",
+            "timing.normal_force_n",
+            "sweep.normal_force_n",
+            "sweep.surfaces",
+            "sweep.seeds",
+        }
+        | _SOLVER
         | _SUCTION
     ),
     "pinch_map": frozenset(

@@ -23,7 +23,9 @@ from suctionbench.harness.runs.yaml_input import ExperimentError, format_problem
 
 SCHEMA_VERSION = 1
 PROFILES = ("quick", "paper", "ci")
-TRIAL_KINDS = ("acquisition", "friction", "pinch", "suction_curve", "pinch_map")
+TRIAL_KINDS = ("acquisition", "friction", "pinch", "suction_curve", "pinch_map", "contact_probe")
+CONTACT_PROFILES = ("default", "matched")
+"""The named contact settings: the adapters' defaults, or `adapters.contact_profiles.MATCHED`."""
 ACQUISITION_CONDITIONS = ("no_hydro", "drag", "drag_suction")
 PINCH_CONDITIONS = ("no_suction", "suction")
 PUBLISHED_NAME = "results/published/stuart2019.yaml"
@@ -94,7 +96,55 @@ class Sweep(_Strict):
     friction_states: list[Literal["static", "dynamic"]] | None = None
     gap_m: Range | None = None
     mu: list[PositiveFloat] | None = None
+    normal_force_n: list[PositiveFloat] | None = Field(
+        default=None, description="contact_probe: the presses [N]"
+    )
+    surfaces: list[Literal["plate", "tube"]] | None = Field(
+        default=None, description="contact_probe: what the pad is pressed on"
+    )
+    solver: dict[str, dict[str, list[Any]]] | None = Field(
+        default=None,
+        description="engine -> setting -> values: each engine's trials are the product of its "
+        "settings' values (over the experiment's `solver:`); other engines get one point",
+    )
     seeds: list[Annotated[int, Field(ge=0)]] = [0]
+
+    @field_validator("solver")
+    @classmethod
+    def _known_settings(cls, solver):
+        if solver is None:
+            return solver
+        check_solver_settings(solver)
+        for engine, settings in solver.items():
+            for key, values in settings.items():
+                if not values:
+                    raise ValueError(f"{engine} {key}: at least one value is needed")
+        return solver
+
+    def solver_points(self, engine: str) -> int:
+        """How many solver points `engine`'s trials are swept over (1 without a sweep)."""
+        points = 1
+        for values in ((self.solver or {}).get(engine) or {}).values():
+            points *= len(values)
+        return points
+
+
+def check_solver_settings(solver: dict[str, dict[str, Any]]) -> None:
+    """Every engine named is known and every setting is one its adapter has (`DEFAULT_SOLVER`);
+    a `ValueError` naming the valid ones otherwise. The adapter class is imported only for an
+    engine that is given settings."""
+    from suctionbench.adapters.base import resolve
+
+    for engine, settings in solver.items():
+        if engine not in ENGINES:
+            raise ValueError(f"solver settings for unknown engine {engine!r}")
+        valid = resolve(ENGINES[engine]).DEFAULT_SOLVER
+        unknown = sorted(set(settings) - set(valid))
+        if unknown:
+            raise ValueError(
+                f"unknown {engine} solver setting(s) {', '.join(map(repr, unknown))}; "
+                f"valid: {', '.join(valid)}"
+            )
 
 
 class ObjectSpec(_Strict):
@@ -187,7 +237,9 @@ class Experiment(_Strict):
     name: Annotated[str, Field(pattern=r"^[a-z0-9_]+$")]
     description: str
     paper: str = Field(description="where in the paper, e.g. 'Sec. IV-A, Figs. 6-7'")
-    kind: Literal["acquisition", "friction", "pinch", "suction_curve", "pinch_map"]
+    kind: Literal[
+        "acquisition", "friction", "pinch", "suction_curve", "pinch_map", "contact_probe"
+    ]
     engines: list[str]
     hand: HandSpecIn = HandSpecIn()
     object: ObjectSpec | None = None
@@ -205,6 +257,11 @@ class Experiment(_Strict):
     timing: Timing = Timing()
     sweep: Sweep = Sweep()
     solver: dict[str, dict[str, Any]] = {}
+    contact: Literal["default", "matched"] = Field(
+        default="default",
+        description="contact settings under `solver:`: the adapters' defaults, or the matched "
+        "profile (adapters.contact_profiles; docs/contact_compliance.md)",
+    )
     claims: list[str] = []
     tags: list[str] = []
     profiles: dict[str, dict[str, Any]] = {}
@@ -220,6 +277,12 @@ class Experiment(_Strict):
         if not engines:
             raise ValueError("at least one engine is needed")
         return engines
+
+    @field_validator("solver")
+    @classmethod
+    def _known_solver_settings(cls, solver: dict[str, dict[str, Any]]):
+        check_solver_settings(solver)
+        return solver
 
     @field_validator("profiles")
     @classmethod
@@ -245,9 +308,6 @@ class Experiment(_Strict):
             raise ValueError("an acquisition experiment needs an object and a sweep.grid")
         if self.kind == "pinch_map" and self.engines != ["analytic"]:
             raise ValueError("a pinch_map experiment is analytic: engines must be [analytic]")
-        for engine in self.solver:
-            if engine not in ENGINES:
-                raise ValueError(f"solver settings for unknown engine {engine!r}")
         if self.kind in ("acquisition", "pinch") and not self.conditions:
             raise ValueError(f"a {self.kind} experiment needs at least one condition")
         self._expandable()
@@ -269,13 +329,15 @@ class Experiment(_Strict):
             raise ValueError("a suction_curve experiment needs sweep.gap_m")
         if self.kind == "pinch_map" and (sweep.vertex_angle_deg is None or sweep.mu is None):
             raise ValueError("a pinch_map experiment needs sweep.vertex_angle_deg and sweep.mu")
-        trials = len(self.engines) * max(1, len(self.conditions)) * len(sweep.seeds)
+        points = max([sweep.solver_points(engine) for engine in self.engines] or [1])
+        trials = len(self.engines) * max(1, len(self.conditions)) * len(sweep.seeds) * points
         if sweep.grid is not None:
             trials *= sweep.grid.x_m.count() * sweep.grid.y_m.count()
         if sweep.gap_m is not None:
             trials *= sweep.gap_m.count()
         for axis in ("mass_kg", "pump_scale", "tilt_deg", "vertex_angle_deg", "materials",
-                     "media", "friction_states", "mu"):  # fmt: skip
+                     "media", "friction_states", "mu", "normal_force_n",
+                     "surfaces"):  # fmt: skip
             trials *= max(1, len(getattr(sweep, axis) or ()))
         if trials > MAX_TRIALS:
             raise ValueError(
