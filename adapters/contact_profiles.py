@@ -18,12 +18,31 @@ MATCHED_GAP_TOLERANCE_M = 5e-5
 MATCHED_STIFFNESS_TOLERANCE = 0.2
 """Every tunable engine's plate stiffness at 1 N is within this fraction of the target."""
 
+MATCHED_TARGET_GAP_M = -1.0 / MATCHED_TARGET_STIFFNESS_N_PER_M
+"""The target resting gap at 1 N on the plate: 10 µm into it."""
+
 PROFILES: dict[str, dict[str, dict[str, Any]]] = {
     "default": {},
     "matched": {
-        "mujoco": {},
-        "pybullet": {},
-        "klampt": {},
+        # Constant impedance 0.99 (solimp d0 = dwidth) and a 5.3 ms time constant: the probe at
+        # defaults gave 2121 N/m (0.787 mm deep); tc 7 and 9 ms gave 5.71e4 and 3.46e4 N/m
+        # (k ~ 1/tc^2), so tc = 7 ms x sqrt(5.71e4 / 1e5) = 5.3 ms: 9.97e4 N/m, gap -0.0100 mm.
+        # MuJoCo's stiffness scales with the effective mass at the contact (the 7 g pad here)
+        # and with the contact count: on the tube (one line) it is 4.98e4 N/m, gap -0.020 mm.
+        "mujoco": {
+            "contact_solref": (0.0053, 1.0),
+            "contact_solimp": (0.99, 0.99, 0.001, 0.5, 2.0),
+        },
+        # Bullet's spring acts per contact point, four on the plate: 2.5e4 N/m per point gives
+        # 9.85e4 N/m; the damping 53 N s/m is critical for the 7 g pad (2 sqrt(k m) at 1e5).
+        # Bullet keeps a 10 µm slop at any stiffness (-0.0100 mm at defaults), so the pad rests
+        # at -0.0200 mm (tube: -0.0210 mm, 9.28e4 N/m).
+        "pybullet": {"contact_stiffness_n_per_m": 2.5e4, "contact_damping_ns_per_m": 53.0},
+        # DART: dartpy 6.20 binds no contact ERP/CFM (only JointConstraint's): no knob; at its
+        # defaults the pad rests at -0.0002 mm on the plate (3.4e6 N/m, a rigid contact).
+        # Klamp't: kStiffness/kDamping (`contact_stiffness_n_per_m`) 1e5 N/m with 53 or 200 N s/m
+        # left the pad moving (0.3-0.5 mm/s after 0.3 s) at 3.7e4 or 1.5e6 N/m: no linear
+        # spring to match, so the rigid default stays; it rests at -0.0000 mm on the plate.
     },
 }
 
@@ -33,5 +52,7 @@ def contact_settings(profile: str, engine: str) -> dict[str, Any]:
     try:
         engines = PROFILES[profile]
     except KeyError:
-        raise ValueError(f"unknown contact profile {profile!r}; valid: {', '.join(PROFILES)}")
+        raise ValueError(
+            f"unknown contact profile {profile!r}; valid: {', '.join(PROFILES)}"
+        ) from None
     return dict(engines.get(engine, {}))

@@ -23,6 +23,7 @@ from pathlib import Path
 from typing import Any
 
 from suctionbench.adapters import ENGINES, REPRODUCE_ENGINES, engine_version
+from suctionbench.adapters.contact_profiles import PROFILES as CONTACT_PROFILES
 
 EXIT_OK, EXIT_FAILED, EXIT_BAD_INPUT, EXIT_ENGINE = 0, 1, 2, 3
 MAX_SHOWN_PROBLEMS = 8
@@ -210,11 +211,11 @@ def _workers_arg(text: str) -> int:
 
 
 def _cmd_run(args) -> int:
-    from suctionbench.harness.reproduce import run_experiment
+    from suctionbench.harness.reproduce import run_experiment, with_contact
     from suctionbench.harness.runs.schema import ExperimentError, load_experiment
 
     try:
-        experiment = load_experiment(args.file, args.profile)
+        experiment = with_contact(load_experiment(args.file, args.profile), args.contact)
     except ExperimentError as exc:
         raise BadInput(str(exc).splitlines()[0]) from None
     out = Path(args.out) if args.out else Path("results/runs") / experiment.name
@@ -243,7 +244,7 @@ def _cmd_reproduce(args) -> int:
     out = Path(args.out) if args.out else Path("results/runs") / f"reproduce-{args.profile}"
     _usable_out_dir(out)
     try:
-        return reproduce(profile=args.profile, out=out, **_execution(args))
+        return reproduce(profile=args.profile, out=out, contact=args.contact, **_execution(args))
     except OSError as exc:
         raise _stopped_writing(out, exc) from None
 
@@ -264,6 +265,13 @@ def _add_execution_args(parser, default_engines: tuple[str, ...] | None = None) 
         "--scheduler", default=None, help="Dask scheduler address (default: a LocalCluster)"
     )
     parser.add_argument("--out", default=None, help="output directory")
+    parser.add_argument(
+        "--contact",
+        choices=tuple(CONTACT_PROFILES),
+        default=None,
+        help="contact settings: the engines' defaults or the matched profile "
+        "(docs/contact_compliance.md; default: the experiment's `contact:`)",
+    )
 
 
 def _execution(args) -> dict[str, Any]:

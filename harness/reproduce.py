@@ -53,6 +53,13 @@ def run_experiment(
     )
 
 
+def with_contact(experiment: Experiment, contact: str | None) -> Experiment:
+    """The experiment under the contact profile `contact` (None: unchanged)."""
+    if contact is None:
+        return experiment
+    return Experiment.model_validate({**experiment.model_dump(), "contact": contact})
+
+
 def reproduce(
     profile: str = "quick",
     engines=REPRODUCE_ENGINES,
@@ -60,14 +67,19 @@ def reproduce(
     workers=None,
     executor="local",
     scheduler=None,
+    contact: str | None = None,
 ) -> int:
-    """Every paper experiment at a profile, then the report and the claims; exit code."""
+    """Every paper experiment at a profile, then the report and the claims; exit code.
+
+    `contact` names a contact profile (`adapters.contact_profiles`) for every experiment; None
+    keeps each experiment's own `contact:` (the defaults unless it says otherwise)."""
     out_dir = Path(out) if out else Path("results/runs") / f"reproduce-{profile}"
     out_dir.mkdir(parents=True, exist_ok=True)
     start = time.perf_counter()
     experiments = {}
     for name in PAPER_EXPERIMENTS:
         experiment = load_experiment(EXPERIMENTS_DIR / f"{name}.yaml", profile)
+        experiment = with_contact(experiment, contact)
         print(f"[{name}] {experiment.paper}", file=sys.stderr)
         run_experiment(
             experiment,

@@ -236,7 +236,10 @@ def _pinch(exp: Experiment, engines: list[str]) -> list:
         )
         for engine in engines
         for solver, condition, state, alpha, seed in itertools.product(
-            _solvers(exp, engine), exp.conditions, states, exp.sweep.vertex_angle_deg,
+            _solvers(exp, engine),
+            exp.conditions,
+            states,
+            exp.sweep.vertex_angle_deg,
             exp.sweep.seeds,
         )
     ]

@@ -237,9 +237,7 @@ class Experiment(_Strict):
     name: Annotated[str, Field(pattern=r"^[a-z0-9_]+$")]
     description: str
     paper: str = Field(description="where in the paper, e.g. 'Sec. IV-A, Figs. 6-7'")
-    kind: Literal[
-        "acquisition", "friction", "pinch", "suction_curve", "pinch_map", "contact_probe"
-    ]
+    kind: Literal["acquisition", "friction", "pinch", "suction_curve", "pinch_map", "contact_probe"]
     engines: list[str]
     hand: HandSpecIn = HandSpecIn()
     object: ObjectSpec | None = None

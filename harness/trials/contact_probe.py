@@ -72,7 +72,7 @@ PAD_TUBE_MU = 0.5
 feels no tangential force at rest); not a Table I value."""
 STATIC_SPEED_MS = 1e-4
 _GUIDE_RATE_RADS = 2.0 * math.pi * 20.0
-_PAD_INERTIA_X_KGM2 = PAD_MASS_KG * 4.0 * (PAD_HALF_EXTENTS_M[1] ** 2 + PAD_HALF_EXTENTS_M[2] ** 2) / 12
+_PAD_INERTIA_X_KGM2 = PAD_MASS_KG * (PAD_HALF_EXTENTS_M[1] ** 2 + PAD_HALF_EXTENTS_M[2] ** 2) / 3
 GUIDE_STIFFNESS_NM_PER_RAD = _PAD_INERTIA_X_KGM2 * _GUIDE_RATE_RADS**2
 """The guide's angular stiffness: the pad rocks at 20 Hz about x (its long axis's roll), well
 below 1 / dt, and is critically damped (`GUIDE_DAMPING_NMS_PER_RAD`)."""
@@ -266,9 +266,7 @@ class _Press:
 
 
 def _contact_force_n(adapter) -> float:
-    return float(
-        sum(c.normal_force_n for c in adapter.contacts() if _PAD in (c.body_a, c.body_b))
-    )
+    return float(sum(c.normal_force_n for c in adapter.contacts() if _PAD in (c.body_a, c.body_b)))
 
 
 def run_contact_probe(trial: ContactProbeTrial) -> ContactProbeResult:
