@@ -28,6 +28,10 @@ EXPERIMENT_NAMES: tuple[str, ...] = get_args(ExperimentName)
 # which needs surface porosity the rigid engines cannot represent.
 PAPER_EXPERIMENTS: tuple[str, ...] = tuple(name for name in EXPERIMENT_NAMES if name != "pulloff")
 
+DIAGNOSTIC_EXPERIMENTS: tuple[str, ...] = ("contact_compliance",)
+"""Shipped experiments that test the engines, not the paper: no claims, not in `reproduce`
+(the contact probe, docs/contact_compliance.md)."""
+
 
 @functools.cache
 def published_claim_ids() -> frozenset[str]:

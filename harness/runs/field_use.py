@@ -138,7 +138,8 @@ def unused_fields(experiment: Any) -> list[tuple[str, str]]:
     """(field, message) for each written field that would reach no trial of its kind.
 
     A field written with its default value passes (it changes nothing, so nothing is lost);
-    `friction_state` does not reach a pinch whose sweep gives `friction_states`.
+    `friction_state` does not reach a pinch whose sweep gives `friction_states`, nor
+    `timing.normal_force_n` a contact probe whose sweep gives `normal_force_n`.
     """
     use = FIELD_USE[experiment.kind]
     problems = []
@@ -148,6 +149,10 @@ def unused_fields(experiment: Any) -> list[tuple[str, str]]:
         if path == "friction_state" and experiment.kind == "pinch":
             if experiment.sweep.friction_states:
                 problems.append((path, "has no effect: sweep.friction_states sets the state"))
+            continue
+        if path == "timing.normal_force_n" and experiment.kind == "contact_probe":
+            if experiment.sweep.normal_force_n:
+                problems.append((path, "has no effect: sweep.normal_force_n sets the presses"))
             continue
         if path not in use and value != _default(experiment, path):
             problems.append((path, f"has no effect on an experiment of kind {experiment.kind}"))

@@ -26,6 +26,7 @@ BASE = {
     "pinch": "triangle_pinch",
     "suction_curve": "suction_force_curve",
     "pinch_map": "pinch_map",
+    "contact_probe": "contact_compliance",
 }
 
 # One change per field, as a patch deep-merged into the experiment's YAML (None deletes a key).
@@ -71,12 +72,17 @@ CHANGES: dict[str, dict[str, Any]] = {
     "sweep.seeds": {"sweep": {"seeds": [1]}},
     "conditions": {"conditions": ["drag"]},
     "solver": {"solver": {"mujoco": {"iterations": 50}}},
+    "contact": {"contact": "matched"},
+    "sweep.solver": {"sweep": {"solver": {"mujoco": {"iterations": [50, 60]}}}},
+    "sweep.normal_force_n": {"sweep": {"normal_force_n": [3.0]}},
+    "sweep.surfaces": {"sweep": {"surfaces": ["tube"]}},
 }
 
 # Changes that need a companion change to stay valid, applied to both sides of the comparison.
 COMPANIONS: dict[tuple[str, str], dict[str, Any]] = {
     ("acquisition", "sweep.tilt_deg"): {"sweep": {"grid": {"mirror_x": False}}},
     ("pinch", "friction_state"): {"sweep": {"friction_states": None}},
+    ("contact_probe", "timing.normal_force_n"): {"sweep": {"normal_force_n": None}},
 }
 # A different change for a kind whose experiment already holds the generic one.
 OVERRIDE: dict[tuple[str, str], dict[str, Any]] = {

@@ -9,7 +9,7 @@ import pytest
 
 from suctionbench.harness.cli import main
 from suctionbench.harness.paths import EXPERIMENTS_DIR
-from suctionbench.harness.runs.catalogue import PAPER_EXPERIMENTS
+from suctionbench.harness.runs.catalogue import DIAGNOSTIC_EXPERIMENTS, PAPER_EXPERIMENTS
 from suctionbench.harness.runs.experiments import expand
 from suctionbench.harness.runs.schema import load_experiment
 
@@ -32,7 +32,9 @@ def test_tilted_sweep_covers_the_full_x_range_unmirrored():
 
 
 def test_every_paper_experiment_is_shipped():
-    assert {p.stem for p in EXPERIMENTS_DIR.glob("*.yaml")} == set(PAPER_EXPERIMENTS)
+    shipped = {p.stem for p in EXPERIMENTS_DIR.glob("*.yaml")}
+    assert shipped == set(PAPER_EXPERIMENTS) | set(DIAGNOSTIC_EXPERIMENTS)
+    assert not set(DIAGNOSTIC_EXPERIMENTS) & set(PAPER_EXPERIMENTS)
 
 
 BAD = {
