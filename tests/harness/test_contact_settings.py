@@ -123,4 +123,6 @@ def test_pybullet_contact_stiffness_and_damping_go_together():
     with pytest.raises(ValueError, match="set together"):
         make_adapter("pybullet", {"contact_stiffness_n_per_m": 1e5})
     with pytest.raises(ValueError, match="must be > 0"):
-        make_adapter("pybullet", {"contact_stiffness_n_per_m": 0.0, "contact_damping_ns_per_m": 1.0})
+        make_adapter(
+            "pybullet", {"contact_stiffness_n_per_m": 0.0, "contact_damping_ns_per_m": 1.0}
+        )
