@@ -18,7 +18,9 @@ plate and tube fixed), so the only load is the press `normal_force_n` along -z a
 The rig is a guide that keeps the pad level, as a probe on a linear stage is: a critically
 damped angular spring-damper torque (20 Hz for the pad's roll inertia) about the level pose. A
 flat pad on the tube's crown is a board on a cylinder: stable, but free to rock without damping
-(DART and Klamp't were still rocking at 0.04-0.09 m/s after 0.3 s without the guide). At rest
+(DART and Klamp't were still rocking at 0.04-0.09 m/s after 0.3 s without the guide; with it,
+DART's line contact on the tube still pitched at 0.6 mm/s after 0.3 s and was still by 1 s, so
+each phase lasts 0.6 s). At rest
 the guide's torque is zero, so it adds nothing to the normal load.
 
 Phases: the press N is held for `hold_time_s` (settled: the row's `settle_speed_ms` is the
@@ -103,7 +105,7 @@ class ContactProbeTrial:
     surface: str
     normal_force_n: float = 1.0
     perturbation: float = 0.1
-    hold_time_s: float = 0.3
+    hold_time_s: float = 0.6
     max_flow_m3s: float = Pump().max_flow_m3s
     max_force_n: float = Pump().max_force_n
     orifice_diameter_m: float = Orifice().diameter_m
