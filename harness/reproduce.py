@@ -99,6 +99,13 @@ def share_parts(sources: list[tuple[Path, str]], target: Path, target_hash: str)
     return linked
 
 
+def with_contact(experiment: Experiment, contact: str | None) -> Experiment:
+    """The experiment under the contact profile `contact` (None: unchanged)."""
+    if contact is None:
+        return experiment
+    return Experiment.model_validate({**experiment.model_dump(), "contact": contact})
+
+
 def reproduce(
     profile: str = "quick",
     engines=REPRODUCE_ENGINES,
@@ -106,8 +113,12 @@ def reproduce(
     workers=None,
     executor="local",
     scheduler=None,
+    contact: str | None = None,
 ) -> int:
-    """Every paper experiment at a profile, then the report and the claims; exit code."""
+    """Every paper experiment at a profile, then the report and the claims; exit code.
+
+    `contact` names a contact profile (`adapters.contact_profiles`) for every experiment; None
+    keeps each experiment's own `contact:` (the defaults unless it says otherwise)."""
     out_dir = Path(out) if out else Path("results/runs") / f"reproduce-{profile}"
     out_dir.mkdir(parents=True, exist_ok=True)
     start = time.perf_counter()
@@ -115,6 +126,7 @@ def reproduce(
     acquisitions: list[tuple[Path, str]] = []
     for name in PAPER_EXPERIMENTS:
         experiment = load_experiment(EXPERIMENTS_DIR / f"{name}.yaml", profile)
+        experiment = with_contact(experiment, contact)
         print(f"[{name}] {experiment.paper}", file=sys.stderr)
         if experiment.kind == "acquisition":
             share_parts(acquisitions, out_dir / name, experiment.content_hash())

@@ -18,6 +18,7 @@ others, validated with them; `kind` selects which trials there are)."""
 
 _GRID_SWEEP = {"sweep.grid", "sweep.seeds"}
 _SUCTION = {"pump.max_flow_lpm", "pump.max_force_n", "orifice.area_mm2", "orifice.pad_width_m"}
+_SOLVER = {"solver", "contact", "sweep.solver"}
 
 FIELD_USE: dict[str, frozenset[str]] = {
     "acquisition": frozenset(
@@ -46,8 +47,8 @@ FIELD_USE: dict[str, frozenset[str]] = {
             "sweep.pump_scale",
             "sweep.tilt_deg",
             "sweep.rays",
-            "solver",
         }
+        | _SOLVER
         | _SUCTION
         | _GRID_SWEEP
     ),
@@ -61,8 +62,8 @@ FIELD_USE: dict[str, frozenset[str]] = {
             "sweep.materials",
             "sweep.media",
             "sweep.seeds",
-            "solver",
         }
+        | _SOLVER
     ),
     "pinch": frozenset(
         {
@@ -84,13 +85,26 @@ FIELD_USE: dict[str, frozenset[str]] = {
             "sweep.vertex_angle_deg",
             "sweep.friction_states",
             "sweep.seeds",
-            "solver",
         }
+        | _SOLVER
         | _SUCTION
     ),
     "suction_curve": frozenset(
         {"engines", "medium.density_kgm3", "timing.timestep_s", "sweep.gap_m", "sweep.seeds"}
-        | {"solver"}
+        | _SOLVER
+        | _SUCTION
+    ),
+    "contact_probe": frozenset(
+        {
+            "engines",
+            "medium.density_kgm3",
+            "timing.timestep_s",
+            "timing.normal_force_n",
+            "sweep.normal_force_n",
+            "sweep.surfaces",
+            "sweep.seeds",
+        }
+        | _SOLVER
         | _SUCTION
     ),
     "pinch_map": frozenset(
@@ -125,7 +139,8 @@ def unused_fields(experiment: Any) -> list[tuple[str, str]]:
     """(field, message) for each written field that would reach no trial of its kind.
 
     A field written with its default value passes (it changes nothing, so nothing is lost);
-    `friction_state` does not reach a pinch whose sweep gives `friction_states`.
+    `friction_state` does not reach a pinch whose sweep gives `friction_states`, nor
+    `timing.normal_force_n` a contact probe whose sweep gives `normal_force_n`.
     """
     use = FIELD_USE[experiment.kind]
     problems = []
@@ -135,6 +150,10 @@ def unused_fields(experiment: Any) -> list[tuple[str, str]]:
         if path == "friction_state" and experiment.kind == "pinch":
             if experiment.sweep.friction_states:
                 problems.append((path, "has no effect: sweep.friction_states sets the state"))
+            continue
+        if path == "timing.normal_force_n" and experiment.kind == "contact_probe":
+            if experiment.sweep.normal_force_n:
+                problems.append((path, "has no effect: sweep.normal_force_n sets the presses"))
             continue
         if path not in use and value != _default(experiment, path):
             problems.append((path, f"has no effect on an experiment of kind {experiment.kind}"))

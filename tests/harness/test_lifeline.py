@@ -53,11 +53,11 @@ def _start(code: str, tmp_path: Path, n_processes: int) -> tuple[subprocess.Pope
     return proc, tag
 
 
-def _kill_and_count_orphans(proc: subprocess.Popen, tag: str) -> list:
+def _kill_and_count_orphans(proc: subprocess.Popen, tag: str, within_s: float = 1.0) -> list:
     try:
         os.kill(proc.pid, signal.SIGKILL)  # the run's process only, as `kill -9 PID` does
         proc.wait(timeout=10)
-        orphans = orphans_after(tag, 1.0)
+        orphans = orphans_after(tag, within_s)
     finally:
         kill_all(tagged_processes(tag))
         if proc.poll() is None:
@@ -91,7 +91,9 @@ def test_local_dask_cluster_workers_exit_when_their_run_is_killed(tmp_path):
     pytest.importorskip("distributed")
     code = f"import test_lifeline as t; t.child_main({str(tmp_path / 'out')!r}, 'dask')"
     proc, tag = _start(code, tmp_path, n_processes=2)
-    assert _kill_and_count_orphans(proc, tag) == []
+    # Dask's workers notice the closed pipe on their own event loop's next turn, later than
+    # the pool's watcher thread on a loaded machine (1 s was seen to miss at load average 8).
+    assert _kill_and_count_orphans(proc, tag, within_s=5.0) == []
 
 
 def kill_once_run(record: FakeTrial, want_frames: bool):

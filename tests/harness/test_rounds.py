@@ -249,13 +249,17 @@ sweep:
 
 
 def test_the_hash_of_an_experiment_without_searches_is_unchanged():
-    """Experiments written before `refine` and `rays` existed keep their hash (and trials)."""
+    """Experiments written before `refine` and `rays` (and the contact options of issue 13)
+    existed keep their hash (and trials)."""
     import hashlib
     import json
 
     experiment = load_experiment(EXPERIMENTS_DIR / "tilt_5deg.yaml", "ci")
     data = experiment.model_dump(mode="json")
     assert data["sweep"].pop("rays") is None and data["sweep"]["grid"].pop("refine") is None
+    for key in ("solver", "normal_force_n", "surfaces"):
+        assert data["sweep"].pop(key) is None
+    assert data.pop("contact") == "default"
     old = hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()[:16]
     assert experiment.content_hash() == old
 
