@@ -26,6 +26,7 @@
   <xacro:arg name="open_angle_rad" default="1.35"/>
   <xacro:arg name="orifice_offset_m" default="0.008"/>
   <xacro:arg name="phalanx_density_kgm3" default="1150.0"/>
+  <xacro:arg name="finger_stagger_m" default="0.020"/>
 
   <xacro:property name="n_joints" value="${int($(arg joints_per_finger))}"/>
   <xacro:property name="finger_length" value="$(arg finger_length_m)"/>
@@ -33,6 +34,7 @@
   <xacro:property name="width" value="$(arg pad_width_m)"/>
   <xacro:property name="half_span" value="${0.5 * $(arg palm_span_m)}"/>
   <xacro:property name="density" value="$(arg phalanx_density_kgm3)"/>
+  <xacro:property name="stagger" value="$(arg finger_stagger_m)"/>
   <!-- Three phalanges split the finger 46 % / 29 % / 25 % (proximal to distal), as drawn in
        Fig. 2(f) and Fig. 3(a); any other joint count splits it evenly. -->
   <xacro:property name="lengths"
@@ -115,15 +117,16 @@
     </xacro:if>
   </xacro:macro>
 
-  <!-- Two opposing pairs, staggered laterally by one finger width plus 4 mm (Fig. 2f). -->
+  <!-- Two opposing pairs 40 mm apart, each staggered laterally by one finger width plus 4 mm
+       (Fig. 2f; `finger_stagger_m`, 0 lines each pair up). -->
   <xacro:phalanx finger="left_rear" sign="1" index="1" parent="palm"
-                 base_x="${-half_span}" base_z="-0.030"/>
+                 base_x="${-half_span}" base_z="${-0.020 - 0.5 * stagger}"/>
   <xacro:phalanx finger="left_front" sign="1" index="1" parent="palm"
-                 base_x="${-half_span}" base_z="0.010"/>
+                 base_x="${-half_span}" base_z="${0.020 - 0.5 * stagger}"/>
   <xacro:phalanx finger="right_rear" sign="-1" index="1" parent="palm"
-                 base_x="${half_span}" base_z="-0.010"/>
+                 base_x="${half_span}" base_z="${-0.020 + 0.5 * stagger}"/>
   <xacro:phalanx finger="right_front" sign="-1" index="1" parent="palm"
-                 base_x="${half_span}" base_z="0.030"/>
+                 base_x="${half_span}" base_z="${0.020 + 0.5 * stagger}"/>
 
   <!-- Orifice diameter is carried for the harness (21 mm^2, Sec. II-B); it has no geometry. -->
   <xacro:property name="orifice_diameter" value="$(arg orifice_diameter_m)"/>
