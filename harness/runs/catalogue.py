@@ -18,6 +18,7 @@ ExperimentName = Literal[
     "pump_sweep",
     "tilt_5deg",
     "triangle_pinch",
+    "triangle_pinch_hand",
     "pinch_map",
     "friction_table",
     "pulloff",

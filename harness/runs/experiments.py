@@ -186,6 +186,8 @@ def _friction(exp: Experiment, engines: list[str]) -> list:
 
 
 def _pinch(exp: Experiment, engines: list[str]) -> list:
+    if exp.rig == "hand":
+        return _hand_pinch(exp, engines)
     from suctionbench.harness.physics import Orifice
     from suctionbench.harness.trials.pinch import PinchTrial
 
@@ -216,6 +218,43 @@ def _pinch(exp: Experiment, engines: list[str]) -> list:
             # Sec. V-B: "We assume that suction flow does not apply an adhesive contact force":
             # the suction pulls the prism, its reaction is carried by the hand, not the pad.
             suction_reaction="ground",
+            seed=seed,
+            solver=_solver(exp, engine),
+        )
+        for engine, condition, state, alpha, seed in itertools.product(
+            engines, exp.conditions, states, exp.sweep.vertex_angle_deg, exp.sweep.seeds
+        )
+    ]
+
+
+def _hand_pinch(exp: Experiment, engines: list[str]) -> list:
+    """The pinch by the hand (`harness.trials.hand_pinch`): the tendon squeezes, the reaction of
+    suction goes on the fingers (as in the acquisition trials)."""
+    from suctionbench.harness.physics import Orifice
+    from suctionbench.harness.trials.hand_pinch import HandPinchTrial
+
+    o = exp.object
+    orifice = Orifice.from_area(exp.orifice.area_mm2 * 1e-6, exp.orifice.pad_width_m)
+    states = _axis(exp.sweep.friction_states, exp.friction_state)
+    return [
+        HandPinchTrial(
+            engine=engine,
+            vertex_angle_deg=float(alpha),
+            condition=condition,
+            friction_state=state,
+            material=o.material,
+            medium=exp.medium.name,
+            initial_squeeze_n=exp.timing.normal_force_n,
+            actuator_limit_n=exp.timing.max_squeeze_n,
+            ramp_rate_ns=exp.timing.ramp_rate_ns,
+            length_m=o.length_m,
+            max_flow_m3s=exp.pump.max_flow_lpm * 1e-3 / 60.0,
+            max_force_n=exp.pump.max_force_n,
+            orifice_diameter_m=orifice.diameter_m,
+            pad_width_m=orifice.pad_width_m,
+            density_kgm3=exp.medium.density_kgm3,
+            friction_under_suction=exp.friction_under_suction,
+            timestep_s=exp.timing.timestep_s,
             seed=seed,
             solver=_solver(exp, engine),
         )
@@ -278,6 +317,10 @@ def run_record(record, want_frames: bool = False) -> tuple[dict[str, Any], Any]:
         from suctionbench.harness.trials.pinch import run_pinch
 
         return run_pinch(record).to_dict(), None
+    if kind == "HandPinchTrial":
+        from suctionbench.harness.trials.hand_pinch import run_hand_pinch
+
+        return run_hand_pinch(record).to_dict(), None
     raise TypeError(f"no runner for {kind}")
 
 

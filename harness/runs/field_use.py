@@ -65,6 +65,7 @@ FIELD_USE: dict[str, frozenset[str]] = {
     ),
     "pinch": frozenset(
         {
+            "rig",
             "engines",
             "object.shape",
             "object.side_length_m",

@@ -104,8 +104,14 @@ class ObjectSpec(_Strict):
     diameter_m: PositiveFloat | None = None
     length_m: PositiveFloat | None = None
     size_m: list[PositiveFloat] | None = Field(default=None, description="box edge lengths x y z")
-    side_length_m: PositiveFloat | None = Field(default=None, description="prism side face")
-    mass_kg: PositiveFloat
+    side_length_m: PositiveFloat | None = Field(
+        default=None,
+        description="prism side face (the fixture pinch; the hand pinch sizes it from the fingers)",
+    )
+    mass_kg: PositiveFloat | None = Field(
+        default=None,
+        description="required, except for the hand pinch (a neutrally buoyant prism of its size)",
+    )
     buoyancy: Literal["neutral", "none"] = "neutral"
     material: Literal["acrylic", "sandpaper"] = "acrylic"
 
@@ -116,13 +122,14 @@ class ObjectSpec(_Strict):
             "sphere": ("diameter_m",),
             "box": ("size_m",),
             "plate": ("size_m",),
-            "prism": ("side_length_m", "length_m"),
+            "prism": ("length_m",),
         }[self.shape]
         missing = [k for k in need if getattr(self, k) is None]
         if missing:
             raise ValueError(f"a {self.shape} needs {', '.join(missing)}")
         dims = ("diameter_m", "length_m", "size_m", "side_length_m")
-        extra = [k for k in dims if k not in need and getattr(self, k) is not None]
+        optional = ("side_length_m",) if self.shape == "prism" else ()  # the rig decides
+        extra = [k for k in dims if k not in need + optional and getattr(self, k) is not None]
         if extra:
             raise ValueError(f"a {self.shape} takes no {', '.join(extra)} (it would be ignored)")
         if self.size_m is not None and len(self.size_m) != 3:
@@ -188,6 +195,12 @@ class Experiment(_Strict):
     description: str
     paper: str = Field(description="where in the paper, e.g. 'Sec. IV-A, Figs. 6-7'")
     kind: Literal["acquisition", "friction", "pinch", "suction_curve", "pinch_map"]
+    rig: Literal["fixture", "hand"] = Field(
+        default="fixture",
+        description="a pinch's rig: `fixture` (pads pressed with the commanded squeeze, the eq. 7 "
+        "check, harness.trials.pinch) or `hand` (two straight fingers of the hand closed by the "
+        "tendon, harness.trials.hand_pinch)",
+    )
     engines: list[str]
     hand: HandSpecIn = HandSpecIn()
     object: ObjectSpec | None = None
@@ -265,6 +278,7 @@ class Experiment(_Strict):
             self.object is None or self.object.shape != "prism" or sweep.vertex_angle_deg is None
         ):
             raise ValueError("a pinch experiment needs a prism object and sweep.vertex_angle_deg")
+        self._rig_object()
         if self.kind == "suction_curve" and sweep.gap_m is None:
             raise ValueError("a suction_curve experiment needs sweep.gap_m")
         if self.kind == "pinch_map" and (sweep.vertex_angle_deg is None or sweep.mu is None):
@@ -292,9 +306,42 @@ class Experiment(_Strict):
                 raise ValueError(f"unknown claim {claim!r} (not in {PUBLISHED_NAME})")
         return claims
 
+    def _rig_object(self) -> None:
+        """The object fields each rig takes: the hand pinch sizes its prism from the fingers."""
+        hand_pinch = self.kind == "pinch" and self.rig == "hand"
+        obj = self.object
+        if hand_pinch:
+            from suctionbench.harness.trials.hand_pinch import max_vertex_angle_deg
+
+            for key in ("side_length_m", "mass_kg"):
+                if getattr(obj, key) is not None:
+                    raise ValueError(
+                        f"object.{key}: the hand pinch sizes its prism from the vertex angle and "
+                        "the fingers (harness.trials.hand_pinch); remove it"
+                    )
+            top = max_vertex_angle_deg()
+            wide = [a for a in self.sweep.vertex_angle_deg if not 0.0 < a <= top]
+            if wide:
+                raise ValueError(
+                    f"sweep.vertex_angle_deg: the hand pinch takes angles in (0, {top:.2f}] deg "
+                    f"(beyond, the fingertips reach past the apex), not {wide}"
+                )
+            return
+        if obj is not None and obj.mass_kg is None:
+            raise ValueError("object.mass_kg is required")
+        if self.kind == "pinch" and obj.side_length_m is None:
+            raise ValueError("object.side_length_m: the fixture pinch needs the prism's side")
+
     def content_hash(self) -> str:
-        """Hash of the experiment's resolved content (changes when anything changes)."""
-        text = json.dumps(self.model_dump(mode="json"), sort_keys=True)
+        """Hash of the experiment's resolved content (changes when anything changes).
+
+        The default `rig` is left out, so that adding the field kept every fixture
+        experiment's hash (and its resumable runs).
+        """
+        dump = self.model_dump(mode="json")
+        if dump.get("rig") == "fixture":
+            del dump["rig"]
+        text = json.dumps(dump, sort_keys=True)
         return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 

@@ -387,6 +387,8 @@ def load_published(path: str | os.PathLike[str] | None = None) -> PublishedResul
     - triangle_pinch: limit_angle_no_suction_deg, limit_angle_suction_deg,
       limit_angle_increase_deg, squeeze_limit_rmse_dynamic_n, squeeze_limit_rmse_static_n,
       frac_limits_at_or_above_dynamic_prediction, max_pinch_force_n.
+    - triangle_pinch_hand: limit_angle_no_suction_deg, limit_angle_suction_deg,
+      limit_angle_increase_deg, max_pinch_force_n, ejection_squeeze_rmse_n.
     - pinch_map: critical_angle_deg, max_pullout_above_critical_no_suction_n,
       min_pullout_with_suction_outside_slippery_corner_n, pullout_mu_spread_large_angle_n.
     - friction_table: mu_static, mu_dynamic, suction_increase_pct, water_change_pct.

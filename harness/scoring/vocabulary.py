@@ -77,6 +77,15 @@ METRICS: Mapping[str, Mapping[str, str]] = {
         "the dynamic-mu prediction [1]",
         "max_pinch_force_n": "largest squeeze force the actuators reach [N]",
     },
+    "triangle_pinch_hand": {
+        "limit_angle_no_suction_deg": "largest vertex angle held at full tension, no suction "
+        "[deg]",
+        "limit_angle_suction_deg": "largest vertex angle held at full tension, suction [deg]",
+        "limit_angle_increase_deg": "limit_angle_suction_deg - limit_angle_no_suction_deg [deg]",
+        "max_pinch_force_n": "largest held squeeze without suction, read from the contacts [N]",
+        "ejection_squeeze_rmse_n": "RMS of the contacts' squeeze at ejection minus eq. (7)'s "
+        "normal force, suction [N]",
+    },
     "pinch_map": {
         "critical_angle_deg": "angle where the optimal squeeze switches from max to min, at "
         "condition.mu [deg]",

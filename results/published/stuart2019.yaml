@@ -734,12 +734,13 @@ claims:
     ci: true
     calibrated: false
     note: >-
-      Bounds are atan(0.20) = 11.31° and atan(0.34) = 18.78°: the Table I dynamic and static μ
-      for acrylic in water, assuming the triangles are acrylic. Scored in CI: the CI profile's
-      pinch angles resolve it to 1-2 deg. Engine fidelity, not a paper result (issue 10): the
-      trial is today's fixture pinch, two pads that press with the commanded squeeze and the μ
-      set to Table I, so it checks that an engine honours eq. (7) with the inputs it was given;
-      the pinch by the hand (Figs. 13-15) is issue 10.4.
+      Bounds are atan(0.20) = 11.31° and atan(0.34) = 18.78°: the Table I dynamic and static μ for
+      acrylic in water, assuming the triangles are acrylic. Scored in CI: the CI profile's pinch
+      angles resolve it to 1-2 deg. Engine fidelity, not a paper result (issue 10): the trial is
+      today's fixture pinch, two pads that press with the commanded squeeze and the μ set to Table
+      I, so it checks that an engine honours eq. (7) with the inputs it was given; the pinch by the
+      hand (Figs. 13-15), whose limit angles and pinch force are the paper's results, is
+      triangle_pinch_hand.
 
   - id: triangle_pinch.limit_angle_higher_with_suction
     experiment: triangle_pinch
@@ -760,10 +761,10 @@ claims:
     ci: true
     calibrated: false
     note: >-
-      Engine fidelity, not a paper result (issue 10): the trial is today's fixture pinch, two
-      pads that press with the commanded squeeze and the μ set to Table I, so it checks that an
-      engine honours eq. (7) with the inputs it was given; the pinch by the hand (Figs. 13-15)
-      is issue 10.4.
+      Engine fidelity, not a paper result (issue 10): the trial is today's fixture pinch, two pads
+      that press with the commanded squeeze and the μ set to Table I, so it checks that an engine
+      honours eq. (7) with the inputs it was given; the pinch by the hand (Figs. 13-15), whose limit
+      angles and pinch force are the paper's results, is triangle_pinch_hand.
 
   - id: triangle_pinch.limit_angle_increase_deg
     experiment: triangle_pinch
@@ -784,13 +785,13 @@ claims:
     ci: false
     calibrated: false
     note: >-
-      limit_angle_suction_deg − limit_angle_no_suction_deg. The suction limit is from tan α =
-      F_a μ / (F_a − F_s), with F_a = 5.5 N, F_s = 1.2 N and μ = 0.23 (acrylic, suction,
-      dynamic), against atan(0.20) without suction. Not required: the real maximum pinch force
-      changes with finger pose. Engine fidelity, not a paper result (issue 10): the trial is
-      today's fixture pinch, two pads that press with the commanded squeeze and the μ set to
-      Table I, so it checks that an engine honours eq. (7) with the inputs it was given; the
-      pinch by the hand (Figs. 13-15) is issue 10.4.
+      limit_angle_suction_deg − limit_angle_no_suction_deg. The suction limit is from tan α = F_a μ
+      / (F_a − F_s), with F_a = 5.5 N, F_s = 1.2 N and μ = 0.23 (acrylic, suction, dynamic), against
+      atan(0.20) without suction. Not required: the real maximum pinch force changes with finger
+      pose. Engine fidelity, not a paper result (issue 10): the trial is today's fixture pinch, two
+      pads that press with the commanded squeeze and the μ set to Table I, so it checks that an
+      engine honours eq. (7) with the inputs it was given; the pinch by the hand (Figs. 13-15),
+      whose limit angles and pinch force are the paper's results, is triangle_pinch_hand.
 
   - id: triangle_pinch.squeeze_limit_rmse_dynamic_n
     experiment: triangle_pinch
@@ -814,12 +815,12 @@ claims:
     ci: false
     calibrated: false
     note: >-
-      RMS difference between the squeeze force at ejection with suction and the eq-7/Fig. 15
-      limit F_s sin α / (sin α − μ cos α), with the Table I dynamic μ (acrylic, suction), over
-      the vertex angles above α_c. Engine fidelity, not a paper result (issue 10): the trial is
-      today's fixture pinch, two pads that press with the commanded squeeze and the μ set to
-      Table I, so it checks that an engine honours eq. (7) with the inputs it was given; the
-      pinch by the hand (Figs. 13-15) is issue 10.4.
+      RMS difference between the squeeze force at ejection with suction and the eq-7/Fig. 15 limit
+      F_s sin α / (sin α − μ cos α), with the Table I dynamic μ (acrylic, suction), over the vertex
+      angles above α_c. Engine fidelity, not a paper result (issue 10): the trial is today's fixture
+      pinch, two pads that press with the commanded squeeze and the μ set to Table I, so it checks
+      that an engine honours eq. (7) with the inputs it was given; the pinch by the hand (Figs.
+      13-15), whose limit angles and pinch force are the paper's results, is triangle_pinch_hand.
 
   - id: triangle_pinch.dynamic_mu_fits_better
     experiment: triangle_pinch
@@ -840,12 +841,13 @@ claims:
     note: >-
       Not required. In the experiments, contact disturbances from the compliant hand keep the
       contact sliding. A simulated contact may stay static until ejection, in which case the
-      static-μ prediction fits better. In the fixture pinch the runs are made with the dynamic μ
-      and compared with the dynamic- and static-μ predictions, so this checks that the engine
-      honours the μ it was given. Engine fidelity, not a paper result (issue 10): the trial is
-      today's fixture pinch, two pads that press with the commanded squeeze and the μ set to
-      Table I, so it checks that an engine honours eq. (7) with the inputs it was given; the
-      pinch by the hand (Figs. 13-15) is issue 10.4.
+      static-μ prediction fits better. In the fixture pinch the runs are made with the dynamic μ and
+      compared with the dynamic- and static-μ predictions, so this checks that the engine honours
+      the μ it was given. Engine fidelity, not a paper result (issue 10): the trial is today's
+      fixture pinch, two pads that press with the commanded squeeze and the μ set to Table I, so it
+      checks that an engine honours eq. (7) with the inputs it was given; the pinch by the hand
+      (Figs. 13-15), whose limit angles and pinch force are the paper's results, is
+      triangle_pinch_hand.
 
   - id: triangle_pinch.dynamic_prediction_conservative
     experiment: triangle_pinch
@@ -868,9 +870,9 @@ claims:
       Fraction of the tested vertex angles where the simulated squeeze limit is at least the
       dynamic-μ prediction. Not required, for the same reason as dynamic_mu_fits_better. Engine
       fidelity, not a paper result (issue 10): the trial is today's fixture pinch, two pads that
-      press with the commanded squeeze and the μ set to Table I, so it checks that an engine
-      honours eq. (7) with the inputs it was given; the pinch by the hand (Figs. 13-15) is issue
-      10.4.
+      press with the commanded squeeze and the μ set to Table I, so it checks that an engine honours
+      eq. (7) with the inputs it was given; the pinch by the hand (Figs. 13-15), whose limit angles
+      and pinch force are the paper's results, is triangle_pinch_hand.
 
   - id: triangle_pinch.max_pinch_force_n
     experiment: triangle_pinch
@@ -894,6 +896,74 @@ claims:
       side is not scored, because the maximum pinch force changes with finger pose. Model input
       (issue 10): a held pinch records the actuator limit the harness commands, so this reads
       back the 5.5 N input and cannot fail while the limit is set to it.
+
+  # ---------------------------------------------------------------- triangle_pinch_hand
+  - id: triangle_pinch_hand.limit_angle_no_suction_deg
+    experiment: triangle_pinch_hand
+    metric: limit_angle_no_suction_deg
+    source: Sec. V-B, Fig. 15
+    quote: 'Without suction, the transition from maximum successful grasp force to failure is sudden and occurs between the corresponding estimated critical angles α_c for the dynamic and static coefficients of friction.'
+    kind: range
+    low: 11.31
+    high: 18.78
+    unit: deg
+    tolerance: 1.0
+    tolerance_reason: >-
+      The bounds are the paper's, atan(0.20) and atan(0.34) (Table I's dynamic and static μ for
+      acrylic in water); the 1° band is the resolution of the measurement, the vertex-angle step
+      of the sweep around α_c (1° at every profile).
+    evidence: paper_result
+    required: true
+    ci: true
+    calibrated: false
+    note: >-
+      The pinch by the hand (harness.trials.hand_pinch): two straight fingers closed by their
+      tendons, the squeeze whatever the tension, the finger and the contact make of it. The
+      limit is the largest vertex angle held at the motor's full tension. Scored in CI: the CI
+      profile has 11° and 12° either side of atan(0.20).
+
+  - id: triangle_pinch_hand.limit_angle_higher_with_suction
+    experiment: triangle_pinch_hand
+    metric: limit_angle_suction_deg
+    source: Sec. V-B, Fig. 15
+    quote: 'As predicted, the limiting object vertex angle is much higher.'
+    kind: ordering
+    op: '>'
+    other_metric: limit_angle_no_suction_deg
+    unit: deg
+    evidence: paper_result
+    required: true
+    ci: true
+    calibrated: false
+    note: >-
+      With suction (its reaction on the fingers, as in the acquisition trials), the largest
+      vertex angle the hand holds at full tension, against the same without suction. Strict:
+      "higher".
+
+  - id: triangle_pinch_hand.max_pinch_force_n
+    experiment: triangle_pinch_hand
+    metric: max_pinch_force_n
+    source: Sec. II-A
+    quote: 'The actuators provide approximately 5.5-N maximum pinch force.'
+    kind: threshold
+    op: <=
+    bound: 5.5
+    unit: N
+    tolerance: 0.3
+    tolerance_reason: >-
+      The paper says "approximately", and its pinch force was measured to ±0.3 N, so the bound
+      is relaxed by 0.3 N.
+    evidence: paper_result
+    required: true
+    ci: true
+    calibrated: false
+    note: >-
+      The largest squeeze the hand holds without suction, read from the engine's contacts (the
+      mean of the two pads' normal forces over the final hold), not the tension's ideal squeeze:
+      the motor's cap is sized on 5.5 N at a straight finger's orifice with the springs at their
+      preload, and what the pads measure differs by the pose's spring torque and where along
+      the pad the contact force acts. The lower side is not scored: "maximum pinch force
+      changes with object size" (Fig. 15).
 
   # ---------------------------------------------------------------- pinch_map
   - id: pinch_map.critical_angle_deg.acrylic.water.static

@@ -36,6 +36,7 @@ CHANGES: dict[str, dict[str, Any]] = {
     "claims": {"claims": []},
     "tags": {"tags": ["other"]},
     "engines": {"engines": ["mujoco"]},
+    "rig": {"rig": "hand"},
     "hand.args": {"hand": {"args": {"finger_length_m": 0.125}}},
     "hand.mechanics": {"hand": {"mechanics": {"preload_nm": [0.011, 0.015, 0.02]}}},
     "object.mass_kg": {"object": {"mass_kg": 0.2}},
@@ -83,6 +84,12 @@ OVERRIDE: dict[tuple[str, str], dict[str, Any]] = {
     ("pinch", "conditions"): {"conditions": ["suction"]},
     ("pinch", "object.length_m"): {"object": {"length_m": 0.02}},
     ("pinch", "friction_under_suction"): {"friction_under_suction": False},
+    # the hand pinch sizes its prism itself and takes angles up to 19.13 deg
+    ("pinch", "rig"): {
+        "rig": "hand",
+        "object": {"side_length_m": None, "mass_kg": None},
+        "sweep": {"vertex_angle_deg": [10.0]},
+    },
 }
 FULL_OBJECT = {"shape": "cylinder", "diameter_m": 0.05, "length_m": 0.1, "mass_kg": 0.1}
 # Fields that have one valid value for a kind: nothing to change (the schema says so).

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import hashlib
 import json
 from pathlib import Path
 
@@ -122,3 +123,66 @@ def test_example_experiment_runs_unchanged(tmp_path):
     exp = load_experiment(Path(EXPERIMENTS_DIR / "examples/light_sphere.yaml"), "ci")
     records = expand(exp, engines=["mujoco"])
     assert records and all(r.object.shape == "sphere" for r in records)
+
+
+HAND = (EXPERIMENTS_DIR / "triangle_pinch_hand.yaml").read_text()
+FIXTURE = (EXPERIMENTS_DIR / "triangle_pinch.yaml").read_text()
+
+
+def _validate_error(tmp_path, capsys, text: str) -> str:
+    path = tmp_path / "exp.yaml"
+    path.write_text(text)
+    assert main(["validate", str(path)]) == 2
+    return capsys.readouterr().err.strip()
+
+
+def test_a_pinch_rig_defaults_to_the_fixture_and_the_hand_is_an_option():
+    fixture = load_experiment(EXPERIMENTS_DIR / "triangle_pinch.yaml", "ci")
+    assert fixture.rig == "fixture"
+    records = expand(fixture, engines=["mujoco"])
+    assert {type(r).__name__ for r in records} == {"PinchTrial"}
+    # the default rig stays out of the hash: the fixture's hash, and its resumable runs, are
+    # those of before the field (dump without `rig`)
+    dump = fixture.model_dump(mode="json")
+    assert dump.pop("rig") == "fixture"
+    text = json.dumps(dump, sort_keys=True)
+    assert fixture.content_hash() == hashlib.sha256(text.encode()).hexdigest()[:16]
+    hand = load_experiment(EXPERIMENTS_DIR / "triangle_pinch_hand.yaml", "ci")
+    assert hand.rig == "hand" and hand.object.side_length_m is None
+    records = expand(hand, engines=["mujoco"])
+    assert {type(r).__name__ for r in records} == {"HandPinchTrial"}
+    # ci: 5 angles x 2 conditions x dynamic μ only
+    assert len(records) == 10
+    assert sorted({r.vertex_angle_deg for r in records}) == [8.0, 11.0, 12.0, 16.0, 18.0]
+    assert {(r.length_m, r.actuator_limit_n, r.ramp_rate_ns) for r in records} == {
+        (0.03, 5.5, 2.0)
+    }
+
+
+@pytest.mark.parametrize(
+    "text,expected",
+    [
+        (
+            HAND.replace("length_m: 0.03,", "length_m: 0.03, side_length_m: 0.06,"),
+            "object.side_length_m: the hand pinch sizes its prism",
+        ),
+        (
+            HAND.replace("length_m: 0.03,", "length_m: 0.03, mass_kg: 0.03,"),
+            "object.mass_kg: the hand pinch sizes its prism",
+        ),
+        (
+            HAND.replace("[4, 6, 8,", "[4, 6, 8, 25,"),
+            "the hand pinch takes angles in (0, 19.13] deg",
+        ),
+        (
+            FIXTURE.replace("side_length_m: 0.06, ", ""),
+            "object.side_length_m: the fixture pinch needs the prism's side",
+        ),
+        (FIXTURE.replace("mass_kg: 0.03, ", ""), "object.mass_kg is required"),
+        (GOOD.replace("kind: acquisition", "kind: acquisition\nrig: hand"), "rig: has no effect"),
+        (HAND.replace("rig: hand", "rig: glove"), "rig: Input should be 'fixture' or 'hand'"),
+    ],
+    ids=["hand-side", "hand-mass", "hand-angle", "fixture-side", "fixture-mass", "rig-kind", "rig"],
+)
+def test_each_rig_takes_its_own_object_fields(text, expected, tmp_path, capsys):
+    assert expected in _validate_error(tmp_path, capsys, text)

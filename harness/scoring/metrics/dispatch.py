@@ -32,6 +32,7 @@ from suctionbench.harness.scoring.metrics.friction import (
     _friction_metric,
 )
 from suctionbench.harness.scoring.metrics.pinch import (
+    _hand_pinch_metrics,
     _pinch_map_conditioned,
     _pinch_map_default_conditions,
     _pinch_map_metrics,
@@ -47,6 +48,7 @@ _SCORERS: dict[str, _Scorer] = {
     "tilt_5deg": _tilt_metrics,
     "suction_force_curve": _suction_curve_metrics,
     "triangle_pinch": _pinch_metrics,
+    "triangle_pinch_hand": _hand_pinch_metrics,
     "pinch_map": _pinch_map_metrics,
     "friction_table": lambda df, p: {},
 }

@@ -1,8 +1,10 @@
-"""Metrics of the pinch experiments (Sec. V-B): triangle_pinch and pinch_map.
+"""Metrics of the pinch experiments (Sec. V-B): triangle_pinch, triangle_pinch_hand, pinch_map.
 
 triangle_pinch (Figs. 13, 15): limit angles with and without suction, and the squeeze at
-ejection against the eq. (7) limit. pinch_map (Fig. 14, eqs. 7-8): the critical angle where the
-optimal squeeze switches, and the pull-out with suction outside the slippery corner.
+ejection against the eq. (7) limit. triangle_pinch_hand: the same limit angles for the pinch by
+the hand, with squeezes read from the contacts (`harness.trials.hand_pinch`). pinch_map
+(Fig. 14, eqs. 7-8): the critical angle where the optimal squeeze switches, and the pull-out
+with suction outside the slippery corner.
 """
 
 from __future__ import annotations
@@ -147,6 +149,41 @@ def _pinch_metrics(df: pd.DataFrame, params: Mapping[str, Any]) -> Metrics:
             _put(out, f"squeeze_limit_rmse_{state}_n", rmse)
             if state == "dynamic":
                 _put(out, "frac_limits_at_or_above_dynamic_prediction", frac)
+    return out
+
+
+def _hand_pinch_metrics(df: pd.DataFrame, params: Mapping[str, Any]) -> Metrics:
+    """triangle_pinch_hand (Sec. V-B, Figs. 13-15) metrics of one engine.
+
+    The limit angles are those held at full tension (`limit_angle_deg`) in the measured trials
+    (`pinch_dataset`). ``max_pinch_force_n`` is the largest held squeeze without suction, read
+    from the contacts: the actuators' pinch (with suction the contact also carries the
+    suction's reaction, eq. 8). ``ejection_squeeze_rmse_n`` compares the contacts' squeeze at
+    ejection with eq. (7)'s normal force ``predicted_limit_n`` over the suction trials ejected
+    during the ramp (those of finite prediction).
+    """
+    out: Metrics = {}
+    data = pinch_dataset(df, params)
+    no_suction = slice_rows(data, condition="no_suction")
+    suction = slice_rows(data, condition="suction")
+    lim_0 = limit_angle_deg(no_suction) if not no_suction.empty else None
+    lim_s = limit_angle_deg(suction) if not suction.empty else None
+    _put(out, "limit_angle_no_suction_deg", lim_0)
+    _put(out, "limit_angle_suction_deg", lim_s)
+    if lim_0 is not None and lim_s is not None:
+        _put(out, "limit_angle_increase_deg", lim_s - lim_0)
+    if not no_suction.empty:
+        _put(out, "max_pinch_force_n", _peak(no_suction, "held_squeeze_n"))
+        _put(out, "initial_limit_angle_no_suction_deg", initial_limit_angle_deg(no_suction))
+    if not suction.empty:
+        _put(out, "initial_limit_angle_suction_deg", initial_limit_angle_deg(suction))
+        rows = suction[suction["outcome"] == "ejected"]
+        measured = rows["ejection_squeeze_n"].to_numpy(dtype=float)
+        predicted = rows["predicted_limit_n"].to_numpy(dtype=float)
+        ok = np.isfinite(measured) & np.isfinite(predicted)
+        if np.any(ok):
+            rmse = float(np.sqrt(np.mean((measured[ok] - predicted[ok]) ** 2)))
+            _put(out, "ejection_squeeze_rmse_n", rmse)
     return out
 
 
