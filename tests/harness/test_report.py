@@ -167,6 +167,32 @@ def tables() -> dict[str, tuple[pd.DataFrame, dict]]:
             )
     out["triangle_pinch"] = (pd.DataFrame(rows), {"engines": list(ENGINES), "max_force_n": 1.2})
     rows = []
+    # the pinch by the hand: squeezes read from the contacts (held below, ejected above)
+    for engine, alpha, condition in itertools.product(
+        ENGINES, (8, 11, 12, 16, 18), ("no_suction", "suction")
+    ):
+        medium = "suction" if condition == "suction" else "water"
+        mu = friction_coefficient("acrylic", medium, "dynamic")
+        f_s = 1.2 if condition == "suction" else 0.0
+        limit = float(pinch_squeeze_limit(math.radians(alpha), mu, f_s))
+        held = alpha <= (11 if condition == "no_suction" else 16)
+        rows.append(
+            {
+                **_common(engine, len(rows)),
+                "vertex_angle_deg": float(alpha),
+                "condition": condition,
+                "friction_state": "dynamic",
+                "mu": mu,
+                "outcome": "held" if held else "ejected",
+                "ejected": not held,
+                "held_squeeze_n": 5.0 + f_s if held else math.nan,
+                "ejection_squeeze_n": math.nan if held else min(limit, 5.0 + f_s),
+                "max_squeeze_n": 5.0 + f_s if held else min(limit, 5.0 + f_s),
+                "predicted_limit_n": limit,
+            }
+        )
+    out["triangle_pinch_hand"] = (pd.DataFrame(rows), {"engines": list(ENGINES)})
+    rows = []
     for alpha, mu in itertools.product(range(1, 90, 2), (0.2, 0.34, 0.4, 0.76, 1.2)):
         a = math.radians(alpha)
         rows.append(
