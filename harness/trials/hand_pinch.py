@@ -8,16 +8,20 @@ pinch, then the squeeze raised). Unlike the fixture pinch (`harness.trials.pinch
 by a commanded force), the squeeze here is whatever the tendon, the finger and the contact make
 of the tension; it is read from the engine's contacts, never copied from an input.
 
-Fingers. The opposing rear pair of the RSRX hand (`left_rear`, `right_rear`, 20 mm apart
-laterally, Fig. 2f). Their phalanges are locked straight by compiling the hand with one rigid
-phalanx per finger (`joints_per_finger=1`, the finger's full 120 mm, the orifice moved to
-where the three-phalanx hand has it, 8 mm past the distal joint). Locked, not held by stiff
-joint limits: the tendon pulls the distal joints against their stops at up to ~90 N of tension
-(0.4-0.5 N m), and each engine's stops are a different soft constraint (PyBullet's are
-position-triggered and overshoot by v dt, Klamp't's and DART's have their own compliance), so
-the "straight" finger would flex differently in each engine and move the pad off the face; a
-rigid phalanx is the straight finger of the paper in every engine alike. The other two fingers
-stay open on their springs (no tension).
+Fingers. The rear pair of the RSRX hand (`left_rear`, `right_rear`), which oppose each other
+(Fig. 2f). Their phalanges are locked straight by compiling the hand with one rigid phalanx per
+finger (`joints_per_finger=1`, the finger's full 120 mm, the orifice moved to where the
+three-phalanx hand has it, 8 mm past the distal joint). Locked, not held by stiff joint limits:
+the tendon pulls the distal joints against their stops at up to ~90 N of tension (0.4-0.5 N m),
+and each engine's stops are a different soft constraint (PyBullet's are position-triggered and
+overshoot by v dt, Klamp't's and DART's have their own compliance), so the "straight" finger
+would flex differently in each engine and move the pad off the face; a rigid phalanx is the
+straight finger of the paper in every engine alike. The pair is lined up laterally
+(`finger_stagger_m=0`; the hand staggers it by 20 mm): the model's rigid fingers cannot twist
+as the real flexures do (Fig. 2), so two pads 20 mm apart along the prism's extrusion would
+make a couple of the squeeze times 20 mm about the pinch axis that no friction on 16 mm pads
+can hold, and the prism would spin out of flush (Sec. V-B assumes "that fingers align flush
+with the surface"). The other two fingers stay open on their springs (no tension).
 
 Geometry (why the apex points away from the palm). A straight finger touches a flat face flush
 only along its own inner line. The finger bases are 90 mm apart (`palm_span_m`), so the two
@@ -29,9 +33,13 @@ meet behind the palm, so no straight-fingered pinch exists. Eq. (7) holds along 
 axis either way: there is no external load, the ejection is by the squeeze alone. The prism's
 faces reach from the distal pad's proximal end (90 mm along the finger) to the apex, so each
 pad's orifice is covered and no more proximal part of the finger touches; its side length and
-mass (neutrally buoyant, water density) follow from alpha, and the apex must lie past the
-orifice's pad (alpha <= `max_vertex_angle_deg`, about 21.6 deg for this hand). Its extrusion,
-40 mm, spans both staggered pads.
+mass (neutrally buoyant, water density) follow from alpha. The apex must lie past the
+fingertips (alpha <= `max_vertex_angle_deg`, 19.13 deg for this hand): beyond, the tips reach
+the narrow apex, and past it they would cross. The extrusion (`length_m`, 30 mm) spans the
+16 mm pads. The prism's collision is one box inside each pinched face (`side_face_boxes`),
+thicker than the fixture's (4 mm against 2 mm) so that a fingertip pressed into the face, as
+the finger turns in while the prism slips, cannot reach through it; the base face, which
+nothing touches, has none.
 
 Tendon. A tension-controlled motor (the paper measured the tendon tension to compute the pinch
 force, Sec. V-B): the tension is set so that the ideal squeeze (below) is `initial_squeeze_n`
@@ -58,6 +66,15 @@ ejection squeeze is the measured squeeze at the last step at which the prism mov
 palm at most 1 mm/s (the start of the final excursion); the held squeeze is the mean measured
 squeeze over the final hold. Outcomes: `held`, `ejected`, `ejected_initial` (the excursion
 began in the initial hold), `diverged`.
+
+Engines (ci profile of `experiments/triangle_pinch_hand.yaml`, dynamic mu, acrylic; 2026-12-15):
+MuJoCo (contact time constant 2 ms, the experiment's setting; at MuJoCo's default 20 ms the light
+fingertip sinks ~1 mm into the face and the prism leaves early), PyBullet and DART (NSGS) hold
+11 deg and eject 12 deg without suction (alpha_c = 11.31 deg) and hold 16 deg, eject 18 deg with
+it; MuJoCo and PyBullet measure 4.106 and 4.103 N at the 18 deg ejection where eq. (7) says
+4.108 N, DART 3.836 N. Klamp't ejects 11 deg without suction during the ramp (at 2.2 N) and 16
+deg with it at 2.1 N measured (eq. 7: 6.06 N): it holds less than the set mu in this two-sided
+pinch.
 """
 
 from __future__ import annotations
