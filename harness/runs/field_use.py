@@ -67,6 +67,7 @@ FIELD_USE: dict[str, frozenset[str]] = {
     ),
     "pinch": frozenset(
         {
+            "rig",
             "engines",
             "object.shape",
             "object.side_length_m",
