@@ -31,7 +31,20 @@ Defaults (`DEFAULT_SOLVER`), one line each:
       fallback); `"nsgs"` gives the circular cone at ~15× the cost (dartpy binds no PGS
       constructor, so PGS cannot be chosen alone);
     * `split_impulse = False`: DART's default (penetration corrected by velocity bias, ERP);
+    * `nsgs_max_sweeps = None`, `nsgs_tolerance_ms = None`: NSGS's own cap (100 Gauss-Seidel
+      sweeps) and stopping tolerance (1e-5 m/s law violation); set only with `lcp_solver="nsgs"`,
+      recorded in `solver_settings()` only when set (so runs at the defaults record what they
+      did before these keys existed);
     * the time step is the scene's (`solver_settings()["timestep_s"]`).
+
+NSGS cost (measured, dartpy 6.20.0, 2 shared cores, CPU time of `world.step()` over the last
+0.5 s of the centred 48 mm PVC tube, drag_suction, quick-profile trial; bench/dart_solver_cost.py):
+in a held grasp (17-20 contacts) every NSGS solve stops at the sweep cap, its law violation
+plateaued at ~1 mm/s (median 1.0, p95 1.3 mm/s at 100 sweeps; 0.4 / 0.6 at 30), so the cost is
+the cap times ~55 µs a sweep: 5600 µs/step at 100 sweeps, 1300 at 30, 950 at 20, Dantzig 210;
+collision detection is 25 µs of it. `nsgs_max_sweeps=30` keeps the friction the set μ in the
+harness's fidelity checks (box breakaway F/(μN) 1.014 at 0°, 1.015 at 45°; pinch ejection
++0.9 % / +0.6 % of eq. 7, pads / ground; tests/adapters/test_dart.py) at 4.3x less cost.
 """
 
 from __future__ import annotations
@@ -103,7 +116,11 @@ class DartAdapter(AdapterBase):
         "collision_detector": "ode",
         "lcp_solver": "dantzig",
         "split_impulse": False,
+        "nsgs_max_sweeps": None,
+        "nsgs_tolerance_ms": None,
     }
+    # Settings whose default None means "the solver's own value": left out of solver_settings().
+    _UNSET_WHEN_NONE: ClassVar[tuple[str, ...]] = ("nsgs_max_sweeps", "nsgs_tolerance_ms")
     SOLVER_CHOICES: ClassVar[dict[str, Any]] = {
         "collision_detector": _DETECTORS,
         "lcp_solver": _LCP_SOLVERS,
@@ -111,7 +128,41 @@ class DartAdapter(AdapterBase):
 
     def __init__(self, solver: dict | None = None):
         super().__init__(solver)
+        sweeps = self._solver["nsgs_max_sweeps"]
+        tolerance = self._solver["nsgs_tolerance_ms"]
+        if self._solver["lcp_solver"] != "nsgs" and (sweeps is not None or tolerance is not None):
+            raise ValueError(
+                "solver nsgs_max_sweeps / nsgs_tolerance_ms need lcp_solver='nsgs' "
+                f"(lcp_solver={self._solver['lcp_solver']!r})"
+            )
+        if sweeps is not None and (
+            isinstance(sweeps, bool) or not isinstance(sweeps, int) or sweeps < 1
+        ):
+            raise ValueError(f"solver nsgs_max_sweeps={sweeps!r}; valid: an integer >= 1")
+        if tolerance is not None and not (
+            isinstance(tolerance, int | float) and math.isfinite(tolerance) and tolerance > 0.0
+        ):
+            raise ValueError(f"solver nsgs_tolerance_ms={tolerance!r}; valid: a number > 0")
         self._world = None
+
+    def solver_settings(self) -> dict[str, Any]:
+        """The settings in use plus the time step; NSGS's caps only where set (not None)."""
+        settings = super().solver_settings()
+        for key in self._UNSET_WHEN_NONE:
+            if settings[key] is None:
+                del settings[key]
+        return settings
+
+    def _lcp_solver(self):
+        """The boxed LCP solver to install, None to keep the world's own Dantzig."""
+        if self._solver["lcp_solver"] == "dantzig":
+            return None
+        options = dart.constraint.NsgsFrictionSolver.Options()
+        if self._solver["nsgs_max_sweeps"] is not None:
+            options.maxSweeps = int(self._solver["nsgs_max_sweeps"])
+        if self._solver["nsgs_tolerance_ms"] is not None:
+            options.tolerance = float(self._solver["nsgs_tolerance_ms"])
+        return dart.constraint.NsgsFrictionSolver(options)
 
     # ------------------------------------------------------------------ build
 
@@ -127,9 +178,9 @@ class DartAdapter(AdapterBase):
         options.mEnabled = False
         world.setDeactivationOptions(options)
         solver = world.getConstraintSolver()
-        lcp_solver = _LCP_SOLVERS[self._solver["lcp_solver"]]
+        lcp_solver = self._lcp_solver()
         if lcp_solver is not None:
-            solver.setBoxedLcpSolver(lcp_solver())
+            solver.setBoxedLcpSolver(lcp_solver)
         solver.setSplitImpulseEnabled(bool(self._solver["split_impulse"]))
 
         # group name -> (primary collision BodyNodes, mobile?)

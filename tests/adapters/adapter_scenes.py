@@ -96,3 +96,34 @@ def push(adapter, name: str, force_n) -> None:
 def contact_names(contacts) -> set[str]:
     """Every body or hand link named in a list of contacts."""
     return {c.body_a for c in contacts} | {c.body_b for c in contacts}
+
+
+def breakaway_ratios(
+    adapter, mass_kg: float, rate_per_s: float = 0.1, direction_deg: float = 0.0
+) -> dict[str, float]:
+    """F/N at slip onset (speed > 1 µm/s), once slid 0.1 mm and 1 mm, F ramped from 0 at COM.
+
+    The push is horizontal, `direction_deg` from +x towards +y (45°: between DART's two
+    friction directions, where a pyramidal cone holds √2 μ N). The ramp (0.1 N/N per second,
+    the fastest the per-engine tests used) keeps growing while the box accelerates away, so the
+    1 mm ratio reads high: seen 0.518 in every engine.
+    """
+    weight = mass_kg * G_MS2
+    angle = np.radians(direction_deg)
+    direction = np.array([np.cos(angle), np.sin(angle), 0.0])
+    start = adapter.body_state("box").position_m.copy()
+    ratios: dict[str, float] = {}
+    for k in range(1, 8001):
+        ratio = rate_per_s * k * DT_S
+        push(adapter, "box", ratio * weight * direction)
+        adapter.step()
+        s = adapter.body_state("box")
+        travel = np.linalg.norm(s.position_m[:2] - start[:2])
+        if abs(s.linear_velocity_ms @ direction) > 1e-6:
+            ratios.setdefault("onset", ratio)
+        if travel > 1e-4:
+            ratios.setdefault("0.1 mm", ratio)
+        if travel > 1e-3:
+            ratios["1 mm"] = ratio
+            return ratios
+    raise AssertionError(f"the box never slid 1 mm: {ratios}")

@@ -15,6 +15,7 @@ from adapter_scenes import (
     DT_S,
     G_MS2,
     box_on_plate,
+    breakaway_ratios,
     built,
     contact_names,
     cylinder_on_plate,
@@ -81,36 +82,11 @@ def test_fingers_close_on_a_cylinder_resting_on_a_plate(engine, hand):
 # -- breakaway under a ramped push --------------------------------------------------------------
 
 
-def _breakaway_ratios(adapter, mass_kg: float, rate_per_s: float = 0.1) -> dict[str, float]:
-    """F/N at slip onset (speed > 1 µm/s), once slid 0.1 mm and 1 mm, F ramped from 0 at COM.
-
-    The ramp (0.1 N/N per second, the fastest the per-engine tests used) keeps growing while
-    the box accelerates away, so the 1 mm ratio reads high: seen 0.518 in every engine.
-    """
-    weight = mass_kg * G_MS2
-    start = adapter.body_state("box").position_m.copy()
-    ratios: dict[str, float] = {}
-    for k in range(1, 8001):
-        ratio = rate_per_s * k * DT_S
-        push(adapter, "box", [ratio * weight, 0.0, 0.0])
-        adapter.step()
-        s = adapter.body_state("box")
-        travel = np.linalg.norm(s.position_m[:2] - start[:2])
-        if abs(s.linear_velocity_ms[0]) > 1e-6:
-            ratios.setdefault("onset", ratio)
-        if travel > 1e-4:
-            ratios.setdefault("0.1 mm", ratio)
-        if travel > 1e-3:
-            ratios["1 mm"] = ratio
-            return ratios
-    raise AssertionError(f"the box never slid 1 mm: {ratios}")
-
-
 @over_engines
 def test_box_breaks_away_at_the_pair_mu(engine):
     adapter = built(engine, box_on_plate(mass_kg=0.1, mu=0.5))
     _settle(adapter)
-    ratios = _breakaway_ratios(adapter, 0.1)
+    ratios = breakaway_ratios(adapter, 0.1)
     print(f"{engine} breakaway F/N for pair μ 0.5: {ratios}")
     assert ratios["0.1 mm"] == pytest.approx(0.5, rel=0.05)  # seen: 0.507-0.508
     assert ratios["1 mm"] == pytest.approx(0.5, rel=0.05)  # seen: 0.518
@@ -120,7 +96,7 @@ def test_box_breaks_away_at_the_pair_mu(engine):
 def test_box_starts_to_slip_at_the_pair_mu(engine):
     adapter = built(engine, box_on_plate(mass_kg=0.1, mu=0.5))
     _settle(adapter)
-    assert _breakaway_ratios(adapter, 0.1)["onset"] == pytest.approx(0.5, rel=0.01)  # DART 0.5001
+    assert breakaway_ratios(adapter, 0.1)["onset"] == pytest.approx(0.5, rel=0.01)  # DART 0.5001
 
 
 @over_engines

@@ -98,6 +98,8 @@ def _why(engine: str, s: Mapping[str, Any]) -> str:
         solver = _settings_text(
             s,
             ("lcp_solver", "LCP solver"),
+            ("nsgs_max_sweeps", "NSGS sweeps"),
+            ("nsgs_tolerance_ms", "NSGS tolerance (m/s)"),
             ("collision_detector", "collision detector"),
             ("split_impulse", "split impulse"),
         )
