@@ -19,6 +19,8 @@ from suctionbench.harness.trials.pinch import (
 )
 
 NSGS = (("lcp_solver", "nsgs"),)
+# NSGS capped at 30 sweeps (dartpy's default 100): 4.3x cheaper in a held grasp, same μ here.
+NSGS_30 = (("lcp_solver", "nsgs"), ("nsgs_max_sweeps", 30))
 # DART's default boxed LCP (Dantzig) gives 0.8-0.9 of the set μ in this two-sided pinch
 # (measured); its NSGS solver gives the set μ. Cases that need the μ exactly are xfail there.
 _DART_DANTZIG = {
@@ -59,6 +61,18 @@ def _suction_cases():
             yield pytest.param(engine, reaction, (), marks=marks, id=f"{engine}-{reaction}")
     for reaction in ("pads", "ground"):
         yield pytest.param("dart", reaction, NSGS, id=f"dart_nsgs-{reaction}")
+        yield pytest.param("dart", reaction, NSGS_30, id=f"dart_nsgs30-{reaction}")
+
+
+def _effective_mu(row, reaction: str) -> float:
+    """The μ for which eq. (7) ejects at the measured squeeze F_a (F_s the mean suction).
+
+    Ground: F_a = F_s sin a / (sin a - μ cos a), so μ = tan a (F_a - F_s) / F_a. Pads
+    (N = F_a + F_s): F_a = F_s μ cos a / (sin a - μ cos a), so μ = tan a F_a / (F_a + F_s).
+    """
+    tan_a = math.tan(math.radians(row.vertex_angle_deg))
+    f_a, f_s = row.max_squeeze_n, row.mean_suction_n
+    return tan_a * (f_a - f_s) / f_a if reaction == "ground" else tan_a * f_a / (f_a + f_s)
 
 
 @pytest.mark.parametrize("engine,reaction,solver", list(_suction_cases()))
@@ -66,7 +80,7 @@ def test_with_suction_25_deg_holds_up_to_eq_7(engine, reaction, solver):
     # Dynamic μ under suction (Table I: 0.23), F_s = 1.2 N. Eq. (7) with F_sc = 0 (reaction
     # grounded) gives F_s sin a / (sin a - μ cos a) = 2.368 N; with the reaction on the pads the
     # contact carries F_sc = F_s and eq. (7) gives 1.168 N. Measured: mujoco 1.180 / 2.380,
-    # pybullet 1.182 / 2.382, dart nsgs 1.178 / 2.382.
+    # pybullet 1.182 / 2.382, dart nsgs 1.178 / 2.382, dart nsgs 30 sweeps 1.178 / 2.382.
     trial = PinchTrial(engine, 25.0, "suction", "dynamic", suction_reaction=reaction, solver=solver)
     row = run_pinch(trial)
     assert row.mu == 0.23 and row.contact_medium == "suction"
@@ -76,6 +90,20 @@ def test_with_suction_25_deg_holds_up_to_eq_7(engine, reaction, solver):
     assert row.max_squeeze_n == pytest.approx(expected, abs=0.5)
     assert row.max_squeeze_n >= expected - 0.05  # never fails before eq. (7) says it must
     assert row.mean_suction_n == pytest.approx(1.2, rel=1e-3)  # sealed orifices throughout
+    # The engine-fidelity tolerance: the μ eq. (7) infers from the ejection is the set μ
+    # within 5 % (dart nsgs and nsgs 30 sweeps: 0.2310 / 0.2309).
+    assert _effective_mu(row, reaction) == pytest.approx(row.mu, rel=0.05)
+
+
+@pytest.mark.parametrize("solver", [NSGS, NSGS_30], ids=["nsgs", "nsgs30"])
+def test_dart_nsgs_pinch_holds_just_below_the_critical_angle(solver):
+    # alpha_c = atan(0.20) = 11.31 deg (dynamic μ, water, no suction): 11 deg holds, 11.6 deg
+    # ejects at the first squeeze. DART's Dantzig ejects at 11 deg too (measured): its
+    # two-contact pinch holds only 0.8-0.9 of μ.
+    below = run_pinch(PinchTrial("dart", 11.0, "no_suction", "dynamic", solver=solver))
+    assert below.outcome == "held", below.message
+    above = run_pinch(PinchTrial("dart", 11.6, "no_suction", "dynamic", solver=solver))
+    assert above.outcome == "ejected_initial", above.message
 
 
 def test_with_static_suction_friction_25_deg_holds_to_the_max():
