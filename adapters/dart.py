@@ -41,7 +41,7 @@ NSGS cost (measured, dartpy 6.20.0, 2 shared cores, CPU time of `world.step()` o
 0.5 s of the centred 48 mm PVC tube, drag_suction, quick-profile trial; bench/dart_solver_cost.py):
 in a held grasp (17-20 contacts) every NSGS solve stops at the sweep cap, its law violation
 plateaued at ~1 mm/s (median 1.0, p95 1.3 mm/s at 100 sweeps; 0.4 / 0.6 at 30), so the cost is
-the cap times ~55 µs a sweep: 5600 µs/step at 100 sweeps, 1300 at 30, 950 at 20, Dantzig 210;
+the cap times ~55 µs a sweep: 6100 µs/step at 100 sweeps, 1400 at 30, 1100 at 20, Dantzig 200;
 collision detection is 25 µs of it. `nsgs_max_sweeps=30` keeps the friction the set μ in the
 harness's fidelity checks (box breakaway F/(μN) 1.014 at 0°, 1.015 at 45°; pinch ejection
 +0.9 % / +0.6 % of eq. 7, pads / ground; tests/adapters/test_dart.py) at 4.3x less cost.
