@@ -195,7 +195,7 @@ def test_the_ci_gate_check_rejects_an_unbacked_resolution_argument(
     unmeasured = {"metrics": {"pvc_tube_grid": {"mujoco": {"ray_reach_drag_12deg_m": 0.08}}}}
     problems = ci_gate_problems(backed, unmeasured)
     assert any("ray_reach_drag_suction_12deg_m" in p for p in problems)
-    optional_ray = _with_claims(published, argued)  # the ray claim is not required
+    optional_ray = _with_claims(published, argued, off(ray, required=False))
     assert any(
         "not a required CI paper result" in p for p in ci_gate_problems(optional_ray, measured)
     )
