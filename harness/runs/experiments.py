@@ -317,10 +317,15 @@ def _hand_pinch(exp: Experiment, engines: list[str]) -> list:
             friction_under_suction=exp.friction_under_suction,
             timestep_s=exp.timing.timestep_s,
             seed=seed,
-            solver=_solver(exp, engine),
+            solver=solver,
         )
-        for engine, condition, state, alpha, seed in itertools.product(
-            engines, exp.conditions, states, exp.sweep.vertex_angle_deg, exp.sweep.seeds
+        for engine in engines
+        for solver, condition, state, alpha, seed in itertools.product(
+            _solvers(exp, engine),
+            exp.conditions,
+            states,
+            exp.sweep.vertex_angle_deg,
+            exp.sweep.seeds,
         )
     ]
 

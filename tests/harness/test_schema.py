@@ -148,6 +148,11 @@ def test_a_pinch_rig_defaults_to_the_fixture_and_the_hand_is_an_option():
     # those of before the field (dump without `rig`)
     dump = fixture.model_dump(mode="json")
     assert dump.pop("rig") == "fixture"
+    # (and without the unused options that came after it, as
+    # tests/harness/test_rounds.py's hash test checks for the acquisition ones)
+    assert dump.pop("contact") == "default" and dump["sweep"].pop("rays") is None
+    for key in ("solver", "normal_force_n", "surfaces"):
+        assert dump["sweep"].pop(key) is None
     text = json.dumps(dump, sort_keys=True)
     assert fixture.content_hash() == hashlib.sha256(text.encode()).hexdigest()[:16]
     hand = load_experiment(EXPERIMENTS_DIR / "triangle_pinch_hand.yaml", "ci")
