@@ -259,7 +259,7 @@ def test_the_hash_of_an_experiment_without_searches_is_unchanged():
     assert data["sweep"].pop("rays") is None and data["sweep"]["grid"].pop("refine") is None
     for key in ("solver", "normal_force_n", "surfaces"):
         assert data["sweep"].pop(key) is None
-    assert data.pop("contact") == "default"
+    assert data.pop("contact") == "default" and data.pop("rig") == "fixture"
     old = hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()[:16]
     assert experiment.content_hash() == old
 
