@@ -18,6 +18,7 @@ stalled motor never falls behind a clock (no windup: `harness.model.tendon_drive
 
 from __future__ import annotations
 
+from bisect import bisect_right
 from dataclasses import dataclass
 from functools import lru_cache
 
@@ -122,6 +123,8 @@ class ClosingProfile:
         self.fingertip_speed_ms = float(np.max(self._gain * self._rate))
         times = np.diff(self._knots_m) / self._rate
         self._times_s = np.concatenate(([0.0], np.cumsum(times)))
+        self._knots_list = self._knots_m.tolist()
+        self._rate_list = self._rate.tolist()
 
     def _rates(self, fingertip_speed_ms: float) -> np.ndarray:
         with np.errstate(divide="ignore"):
@@ -145,6 +148,18 @@ class ClosingProfile:
         i = np.searchsorted(self._knots_m, excursion_m, side="right") - 1
         rate = self._rate[np.clip(i, 0, len(self._rate) - 1)]
         return np.where(excursion_m >= self.full_excursion_m, 0.0, rate)
+
+    def rate_scalar(self, excursion_m: float) -> float:
+        """`rate_ms` of one float excursion, as a float (the tendon motors' per-step path).
+
+        `bisect_right` finds the knot `np.searchsorted(..., side="right")` finds, NaN included
+        (both put it past the last knot).
+        """
+        if excursion_m >= self.full_excursion_m:
+            return 0.0
+        i = bisect_right(self._knots_list, excursion_m) - 1
+        rates = self._rate_list
+        return rates[0 if i < 0 else min(i, len(rates) - 1)]
 
     def excursion_at(self, t_s: float) -> float:
         """Excursion of an unloaded spool t seconds after the start (m)."""

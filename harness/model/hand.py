@@ -154,6 +154,28 @@ class TendonHand:
         )
         self.tension_n = self.drive.tension_n
         self._tau = np.zeros(n_joints)
+        self._joint_terms = self._per_joint_terms()
+
+    def _per_joint_terms(self) -> list[tuple[int, float, float, float, float, float, float]]:
+        """Per joint: its finger's index, moment arm, q_open, preload, stiffness, softening
+        coefficient k beta / (2 u_max) and damping, as floats for `torques`.
+
+        A joint on no tendon has moment arm 0 (its finger index is then 0: 0 x T adds 0).
+        """
+        fingers = [int(np.flatnonzero(col)[0]) if col.any() else 0 for col in self.routing.T]
+        arms = [float(self.routing[f, j]) for j, f in enumerate(fingers)]
+        return list(
+            zip(
+                fingers,
+                arms,
+                self.q_open.tolist(),
+                self.preload.tolist(),
+                self.stiffness.tolist(),
+                self._spring_quadratic.tolist(),
+                self.damping.tolist(),
+                strict=True,
+            )
+        )
 
     def excursion_reference(self, t_s: float) -> np.ndarray:
         """Tendon excursion (m) of an unloaded spool t seconds after the start, per finger."""
@@ -169,12 +191,23 @@ class TendonHand:
 
         The state of the tendon motors advances one step per call; `t_s` is kept for the
         callers' records (the motors need no clock: their profile runs on their excursion).
+        The result is a buffer reused at every call.
+
+        The excursions are the routing products of numpy (so they round as they always did);
+        the rest is plain floats over the 12 joints, rounding exactly as the array expression
+        r T - (P + u (k - k beta u / (2 u_max))) - c qd (`spring_torque`) does element-wise.
         """
         s = self.routing @ q - self._s_open
         sd = self.routing @ qd
-        tension = self.drive.tension(s, sd)
-        tau = self._tau
-        np.matmul(tension, self.routing, out=tau)
-        tau -= self.spring_torque(q)
-        tau -= self.damping * qd
-        return tau
+        tension = self.drive.advance(s.tolist(), sd.tolist())
+        total = sum(tension)
+        if total != total:  # a NaN tension: r T sums it into every joint
+            self._tau[:] = np.nan
+            return self._tau
+        self._tau[:] = [
+            tension[f] * r - (p + (x - x0) * (k - a * (x - x0))) - c * v
+            for (f, r, x0, p, k, a, c), x, v in zip(
+                self._joint_terms, q.tolist(), qd.tolist(), strict=True
+            )
+        ]
+        return self._tau

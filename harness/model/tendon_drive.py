@@ -82,7 +82,7 @@ class TendonDrive:
         self.timestep_s = float(timestep_s)
         self.max_stretch_m = self.max_tension_n / self.stiffness_n_per_m
         self.time_constant_s = float(time_constant_s)
-        self._lag = (
+        self._lag = float(
             1.0 - np.exp(-self.timestep_s / self.time_constant_s) if time_constant_s > 0 else 1.0
         )
         self.spool_m = np.zeros(n_fingers)
@@ -103,19 +103,49 @@ class TendonDrive:
             excursion_m: each finger's tendon excursion from the open pose, r . (q - q_open).
             rate_ms: its rate, r . qd.
         """
-        if not self._started:
-            self.reset(excursion_m)
-        spool, speed = self.spool_m, self.spool_speed_ms
-        # stalled at the cap, or back-driven: never more than the cap's stretch ahead, and a
-        # motor held there is at rest
-        limit = excursion_m + self.max_stretch_m
-        held = spool >= limit
-        np.minimum(spool, limit, out=spool)
-        speed[held] = 0.0
-        speed += (self.profile.rate_ms(spool) - speed) * self._lag
-        t = self.stiffness_n_per_m * (spool - excursion_m)
-        t += self.damping_ns_per_m * (speed - rate_ms)
-        np.clip(t, 0.0, self.max_tension_n, out=self.tension_n)
-        spool += speed * self.timestep_s
-        np.minimum(spool, self.profile.full_excursion_m, out=spool)
+        self.advance(np.asarray(excursion_m, dtype=float).tolist(), np.asarray(rate_ms).tolist())
         return self.tension_n
+
+    def advance(self, excursion_m: list[float], rate_ms: list[float]) -> list[float]:
+        """`tension` on plain floats (the per-step path): the tensions (N) as a list.
+
+        Four spools: float arithmetic here is several times cheaper than the dozen numpy
+        calls on 4-element arrays it replaces, and rounds the same (element-wise IEEE
+        operations; NaN propagates as `np.minimum`/`np.clip` propagate it). The state stays
+        in `spool_m`, `spool_speed_ms` and `tension_n`, read and written once per call.
+        """
+        if not self._started:
+            self.reset(np.asarray(excursion_m, dtype=float))
+        stretch, k, c = self.max_stretch_m, self.stiffness_n_per_m, self.damping_ns_per_m
+        cap, dt, lag = self.max_tension_n, self.timestep_s, self._lag
+        rate_at, full = self.profile.rate_scalar, self.profile.full_excursion_m
+        spools, speeds, tensions = [], [], []
+        for spool, speed, e, rate in zip(
+            self.spool_m.tolist(), self.spool_speed_ms.tolist(), excursion_m, rate_ms, strict=True
+        ):
+            # stalled at the cap, or back-driven: never more than the cap's stretch ahead, and
+            # a motor held there is at rest
+            limit = e + stretch
+            if spool >= limit:
+                speed = 0.0
+            spool = _minimum(spool, limit)
+            speed += (rate_at(spool) - speed) * lag
+            t = k * (spool - e)
+            t += c * (speed - rate)
+            if t < 0.0:  # np.clip(t, 0, cap): NaN stays NaN
+                t = 0.0
+            elif t > cap:
+                t = cap
+            spool += speed * dt
+            spools.append(_minimum(spool, full))
+            speeds.append(speed)
+            tensions.append(t)
+        self.spool_m[:] = spools
+        self.spool_speed_ms[:] = speeds
+        self.tension_n[:] = tensions
+        return tensions
+
+
+def _minimum(a: float, b: float) -> float:
+    """`np.minimum` of two floats: the smaller, NaN if either is NaN."""
+    return a if (a <= b or a != a) else b
