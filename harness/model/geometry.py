@@ -132,6 +132,9 @@ class ClosestPoint:
         self.shape = body.shape
         dims = dict(body.dims)
         self._dims = dims
+        # the float path's constants (`query_point`), as `query` computes them
+        self._radius_m = dims.get("radius_m")
+        self._half_length_m = 0.5 * dims["length_m"] if "length_m" in dims else None
         if body.shape == "prism":
             corners = prism_vertices_2d(dims["vertex_angle_rad"], dims["side_length_m"])
             self._a = corners
@@ -164,15 +167,15 @@ class ClosestPoint:
         beside a cylinder's wall, in front of one box face) are computed here; every other
         case falls back to `query`. Tested equal to `query` to 1e-12.
         """
-        d = self._dims
-        if self.shape == "cylinder":
-            r, half = d["radius_m"], 0.5 * d["length_m"]
+        shape = self.shape
+        if shape == "cylinder":
+            r, half = self._radius_m, self._half_length_m
             rho = math.hypot(x, y)
             if rho > r and abs(z) <= half:
                 s = r / rho
                 return rho - r, x * s, y * s, z
-        elif self.shape == "sphere":
-            r = d["radius_m"]
+        elif shape == "sphere":
+            r = self._radius_m
             n = math.sqrt(x * x + y * y + z * z)
             if n > 0.0:
                 s = r / n

@@ -104,24 +104,34 @@ class WaterForces:
         self.gap_m = np.full(n, np.inf)
         self.drag_n = 0.0
         self.net_force_n = np.zeros(3)
+        self.step_peak_suction_n = 0.0
+        self.blocked = False
         self._law = suction.law() if suction is not None else None
 
-    def _apply_suction(self, adapter, com, rotation, frames) -> tuple[np.ndarray, np.ndarray]:
+    def _apply_suction(self, adapter, com, rotation, frames) -> tuple[float, ...]:
         """Eq. (5) at each orifice: the reactions go to the distal links; returns the net force
-        and torque about the COM on the object.
+        and torque about the COM on the object, (fx, fy, fz, mx, my, mz).
 
         Plain float arithmetic over the few orifices: on 4-element arrays every numpy call
-        costs more than the arithmetic it does (see `bench/step_overhead.py`).
+        costs more than the arithmetic it does (see `bench/step_overhead.py`). Also kept, for
+        the per-step callers: the step's largest orifice force `step_peak_suction_n` and
+        whether any orifice is `blocked` (gap <= 0).
         """
         positions, rotations = frames
         cx, cy, cz = com.tolist()
-        (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = rotation.tolist()
+        (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = rotation
         normals = rotations[:, :, 2].tolist()
         law, query = self._law, self.closest.query_point
+        scalar, max_force = law.scalar, law.max_force_n
         links = self.distal_links
+        apply_force = adapter.apply_force
         suction_n, gap_m = self.suction_n, self.gap_m
         fx = fy = fz = mx = my = mz = 0.0
-        for i, (px, py, pz) in enumerate(positions.tolist()):
+        peak = 0.0
+        blocked = False
+        for i, ((px, py, pz), (nx, ny, nz)) in enumerate(
+            zip(positions.tolist(), normals, strict=True)
+        ):
             dx, dy, dz = px - cx, py - cy, pz - cz
             gap, qx, qy, qz = query(
                 r00 * dx + r10 * dy + r20 * dz,
@@ -132,19 +142,21 @@ class WaterForces:
             tx = r00 * qx + r01 * qy + r02 * qz - dx
             ty = r10 * qx + r11 * qy + r12 * qz - dy
             tz = r20 * qx + r21 * qy + r22 * qz - dz
-            nx, ny, nz = normals[i]
             gap_m[i] = gap
             if gap > 0.0:
                 if tx * nx + ty * ny + tz * nz <= 0.0:  # behind the pad: no suction
                     suction_n[i] = 0.0
                     continue
-                magnitude = law.scalar(gap)
+                magnitude = scalar(gap)
                 scale = -magnitude / gap
                 ux, uy, uz = tx * scale, ty * scale, tz * scale
             else:  # blocked: F_max along the pad normal, towards the pad
-                magnitude = law.max_force_n
+                blocked = blocked or gap <= 0.0  # (a NaN gap lands here, blocking nothing)
+                magnitude = max_force
                 ux, uy, uz = -magnitude * nx, -magnitude * ny, -magnitude * nz
             suction_n[i] = magnitude
+            if magnitude > peak:
+                peak = magnitude
             if magnitude == 0.0:
                 continue
             fx, fy, fz = fx + ux, fy + uy, fz + uz
@@ -152,8 +164,10 @@ class WaterForces:
             mx += ay * uz - az * uy
             my += az * ux - ax * uz
             mz += ax * uy - ay * ux
-            adapter.apply_force(links[i], np.array((-ux, -uy, -uz)), positions[i])
-        return np.array((fx, fy, fz)), np.array((mx, my, mz))
+            apply_force(links[i], np.array((-ux, -uy, -uz)), positions[i])
+        self.step_peak_suction_n = peak
+        self.blocked = blocked
+        return fx, fy, fz, mx, my, mz
 
     def apply(self, adapter, state: BodyState, rotation: np.ndarray, frames=None) -> None:
         """Compute this step's forces from the object state and orifice frames, apply them.
@@ -163,23 +177,30 @@ class WaterForces:
             state: the object's state this step.
             rotation: the object's rotation matrix (3, 3), body to world.
             frames: (positions (F, 3), rotations (F, 3, 3)) of the orifices, needed for suction.
+
+        The dot products `v . v` and `v R` stay numpy's (BLAS rounds them its own way); the
+        rest is float arithmetic that rounds as the element-wise array expressions did.
         """
         com = state.position_m
-        name = self.body.name
-        force = np.zeros(3)
+        force = None
         if self.drag:
             v = state.linear_velocity_ms
             speed = math.sqrt(v @ v)
             if speed > 0.0:
                 area = self.projected_area((v @ rotation) / speed)
                 self.drag_n = self.half_rho_cd * area * speed * speed
-                force = v * (-self.half_rho_cd * area * speed)
+                scale = -self.half_rho_cd * area * speed
+                vx, vy, vz = v.tolist()
+                force = (vx * scale, vy * scale, vz * scale)
             else:
                 self.drag_n = 0.0
+                force = (0.0, 0.0, 0.0)
         torque = None
         if self._law is not None and frames is not None:
-            pull, torque = self._apply_suction(adapter, com, rotation, frames)
-            force = force + pull
-        self.net_force_n = force
+            px, py, pz, mx, my, mz = self._apply_suction(adapter, com, rotation.tolist(), frames)
+            fx, fy, fz = (0.0, 0.0, 0.0) if force is None else force
+            force = (fx + px, fy + py, fz + pz)
+            torque = np.array((mx, my, mz))
+        self.net_force_n = np.zeros(3) if force is None else np.array(force)
         if self.drag or torque is not None:
-            adapter.apply_force(name, force, com, torque)
+            adapter.apply_force(self.body.name, self.net_force_n, com, torque)

@@ -227,11 +227,11 @@ class HarnessHooks:
             if water.drag_n > self.peak_drag_n:
                 self.peak_drag_n = water.drag_n
             if self.suction:
-                peak = water.suction_n.max()
+                peak = water.step_peak_suction_n  # max of this step's `water.suction_n`
                 if peak > self.peak_suction_n:
-                    self.peak_suction_n = float(peak)
+                    self.peak_suction_n = peak
                 if self.switch_friction:
-                    engaged = bool((water.gap_m <= 0.0).any())
+                    engaged = water.blocked  # any of this step's `water.gap_m` <= 0
                     if engaged != self._engaged:
                         mu = self.mu_suction if engaged else self.mu_water
                         adapter.set_pair_friction("hand", "object", mu)
