@@ -26,7 +26,7 @@ from typing import Any, ClassVar, Protocol, TypeVar, runtime_checkable
 
 import numpy as np
 
-from suctionbench.harness.model.scene import BodyState, Capabilities, Contact, Scene
+from suctionbench.harness.model.scene import BodyState, Capabilities, Contact, Scene, StepState
 
 T = TypeVar("T")
 
@@ -84,6 +84,10 @@ class EngineAdapter(Protocol):
     def body_state(self, name: str) -> BodyState:
         """Pose and COM twist of a scene body."""
 
+    def read_state(self, body: str, frames: bool = True) -> StepState:
+        """One step's reads in one call: `joint_state`, `body_state(body)` and, with `frames`,
+        the positions and z axes of `frame_poses`, with exactly their values."""
+
     def set_body_state(self, name: str, state: BodyState) -> None:
         """Teleport a free body (pose and twist)."""
 
@@ -138,6 +142,20 @@ class AdapterBase:
         if self._scene is not None:
             settings["timestep_s"] = self._scene.timestep_s
         return settings
+
+    def read_state(self, body: str, frames: bool = True) -> StepState:
+        """`EngineAdapter.read_state` from the single reads (an adapter may do it cheaper)."""
+        return read_state_from_parts(self, body, frames)
+
+
+def read_state_from_parts(adapter, body: str, frames: bool = True) -> StepState:
+    """`read_state` composed of `joint_state`, `body_state` and `frame_poses`."""
+    q, qd = adapter.joint_state()
+    state = adapter.body_state(body)
+    if not frames:
+        return StepState(q, qd, state, None, None)
+    positions, rotations = adapter.frame_poses()
+    return StepState(q, qd, state, positions, rotations[:, :, 2].tolist())
 
 
 def unknown_name(what: str, name: str, known: Iterable[str]) -> KeyError:

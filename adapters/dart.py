@@ -44,7 +44,7 @@ import numpy as np
 
 from suctionbench.adapters.base import AdapterBase, lookup, unknown_name
 from suctionbench.harness.model.geometry import quat_to_matrix
-from suctionbench.harness.model.scene import BodyState, Capabilities, Contact, Scene
+from suctionbench.harness.model.scene import BodyState, Capabilities, Contact, Scene, StepState
 
 _DETECTORS = {
     "ode": dart.collision.OdeCollisionDetector,
@@ -398,6 +398,16 @@ class DartAdapter(AdapterBase):
         k = math.sin(0.5 * angle) / angle if angle > 1e-8 else 0.5 - angle * angle / 48.0
         quat = np.array([math.cos(0.5 * angle), k * rx, k * ry, k * rz])
         return BodyState(p[3:], quat, v[3:], v[:3])
+
+    def read_state(self, body: str, frames: bool = True) -> StepState:
+        """Joint state, `body`'s state and the orifice positions and z axes, in one call."""
+        hand, dof = self._hand, self._dof
+        q, qd = hand.getPositions()[dof], hand.getVelocities()[dof]
+        state = self.body_state(body)
+        if not frames:
+            return StepState(q, qd, state, None, None)
+        m = np.array([node.getTransform().matrix() for node in self._frame_nodes])
+        return StepState(q, qd, state, m[:, :3, 3].copy(), m[:, :3, 2].tolist())
 
     def set_body_state(self, name: str, state: BodyState) -> None:
         """Teleport a free body: pose, COM velocity and world angular velocity."""

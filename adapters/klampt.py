@@ -74,6 +74,7 @@ from typing import Any, ClassVar
 import klampt
 import numpy as np
 
+from suctionbench.adapters.base import read_state_from_parts
 from suctionbench.adapters.klampt_model import (
     MIN_CORE_M,
     PAIR_FRICTION_FACTOR,
@@ -85,7 +86,14 @@ from suctionbench.adapters.klampt_model import (
     solve_body_mu,
 )
 from suctionbench.harness.model.geometry import quat_to_matrix
-from suctionbench.harness.model.scene import BodySpec, BodyState, Capabilities, Contact, Scene
+from suctionbench.harness.model.scene import (
+    BodySpec,
+    BodyState,
+    Capabilities,
+    Contact,
+    Scene,
+    StepState,
+)
 
 _HAND = "hand"
 _MAX_SPEED_MS = 100.0
@@ -540,6 +548,10 @@ class KlamptAdapter:
         r9, t = body.getObjectTransform()
         w, v = body.getObjectVelocity()
         return BodyState(np.array(t), quat_from_colmajor(r9), np.array(v), np.array(w))
+
+    def read_state(self, body: str, frames: bool = True) -> StepState:
+        """`EngineAdapter.read_state`, from the single reads."""
+        return read_state_from_parts(self, body, frames)
 
     def set_body_state(self, name: str, state: BodyState) -> None:
         """Teleport a free body (pose and twist); rebuilds the Simulator."""

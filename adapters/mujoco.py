@@ -46,7 +46,7 @@ import mujoco
 import numpy as np
 
 from suctionbench.adapters.base import AdapterBase, lookup, unknown_name
-from suctionbench.harness.model.scene import BodyState, Capabilities, Contact, Scene
+from suctionbench.harness.model.scene import BodyState, Capabilities, Contact, Scene, StepState
 
 _MAX_LINEAR_SPEED_MS = 100.0
 _MAX_ANGULAR_SPEED_RADS = 1e4
@@ -464,6 +464,15 @@ class MujocoAdapter(AdapterBase):
         # Free joint: linear qvel is the world velocity of the body origin (= the COM here), the
         # angular part is in the body frame: rotate it to the world.
         return BodyState(com.copy(), quat.copy(), lin.copy(), rot @ ang_local)
+
+    def read_state(self, body: str, frames: bool = True) -> StepState:
+        """Joint state, `body`'s state and the orifice positions and z axes, in one call."""
+        q, qd = self._qpos[self._qadr].copy(), self._qvel[self._dadr].copy()
+        state = self.body_state(body)
+        if not frames:
+            return StepState(q, qd, state, None, None)
+        ids = self._frame_ids
+        return StepState(q, qd, state, self._xpos[ids].copy(), self._xmat3[ids, :, 2].tolist())
 
     def set_body_state(self, name: str, state: BodyState) -> None:
         """Teleport a free body: pose and twist (world angular velocity), then `mj_step1`."""

@@ -54,7 +54,7 @@ from typing import Any, ClassVar
 
 import numpy as np
 
-from suctionbench.adapters.base import AdapterBase, lookup, unknown_name
+from suctionbench.adapters.base import AdapterBase, lookup, read_state_from_parts, unknown_name
 from suctionbench.adapters.friction_rules import per_body_mu_for_product_rule
 from suctionbench.adapters.pybullet_scene import (
     as_list,
@@ -65,7 +65,7 @@ from suctionbench.adapters.pybullet_scene import (
     rotations_xyzw,
     xyzw,
 )
-from suctionbench.harness.model.scene import BodyState, Capabilities, Contact, Scene
+from suctionbench.harness.model.scene import BodyState, Capabilities, Contact, Scene, StepState
 
 _HAND = "hand"
 _MAX_SPEED_MS = 100.0
@@ -450,6 +450,26 @@ class PybulletAdapter(AdapterBase):
             linear_velocity_ms=np.array(lin),
             angular_velocity_rads=np.array(ang),
         )
+
+    def read_state(self, body: str, frames: bool = True) -> StepState:
+        """Joint state, `body`'s state and the orifice positions and z axes, in one call.
+
+        The z axes are columns of Bullet's own quaternion-to-matrix conversion, as in
+        `frame_poses`, without building the rotations (frames at their links' COMs; a hand
+        with inertial offsets takes `frame_poses`).
+        """
+        if self._hand < 0 or (frames and self._frame_offsets is not None):
+            return read_state_from_parts(self, body, frames)
+        states = self._joint_states_call()
+        q = np.array([s[0] for s in states])
+        qd = np.array([s[1] for s in states])
+        state = self.body_state(body)
+        if not frames:
+            return StepState(q, qd, state, None, None)
+        links = self._frames_call()
+        matrix = pybullet.getMatrixFromQuaternion
+        normals = [(r[2], r[5], r[8]) for r in [matrix(s[1]) for s in links]]
+        return StepState(q, qd, state, np.array([s[0] for s in links]), normals)
 
     def set_body_state(self, name: str, state: BodyState) -> None:
         """Teleport a body (pose and twist); a fixed body keeps zero velocity."""

@@ -161,6 +161,10 @@ class ClosingProfile:
         rates = self._rate_list
         return rates[0 if i < 0 else min(i, len(rates) - 1)]
 
+    def knots_and_rates(self) -> tuple[list[float], list[float], float]:
+        """The table `rate_scalar` reads, as float lists, and the stroke (for inlining it)."""
+        return self._knots_list, self._rate_list, self.full_excursion_m
+
     def excursion_at(self, t_s: float) -> float:
         """Excursion of an unloaded spool t seconds after the start (m)."""
         return float(np.interp(t_s, self._times_s, self._knots_m))

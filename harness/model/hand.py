@@ -205,7 +205,7 @@ class TendonHand:
             self._tau[:] = np.nan
             return self._tau
         self._tau[:] = [
-            tension[f] * r - (p + (x - x0) * (k - a * (x - x0))) - c * v
+            tension[f] * r - (p + (u := x - x0) * (k - a * u)) - c * v
             for (f, r, x0, p, k, a, c), x, v in zip(
                 self._joint_terms, q.tolist(), qd.tolist(), strict=True
             )

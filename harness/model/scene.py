@@ -8,7 +8,7 @@ at the palm centre, x across the palm between opposing fingers, y away from the 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Literal
+from typing import Literal, NamedTuple
 
 import numpy as np
 
@@ -125,6 +125,25 @@ class BodyState:
     quat_wxyz: np.ndarray
     linear_velocity_ms: np.ndarray
     angular_velocity_rads: np.ndarray
+
+
+class StepState(NamedTuple):
+    """What the harness reads of an engine at every step, in one adapter call (`read_state`).
+
+    Attributes:
+        q: joint positions (rad), `hand.joint_names` order.
+        qd: joint velocities (rad/s), same order.
+        body: the state of the one body the step's forces act on.
+        frame_positions_m: world positions (F, 3) of `hand.frame_names` (None: not read).
+        frame_normals: the z axis of each of those frames, the orifice's pad normal, as
+            float triples (None: not read); the third column of `frame_poses`' rotations.
+    """
+
+    q: np.ndarray
+    qd: np.ndarray
+    body: BodyState
+    frame_positions_m: np.ndarray | None
+    frame_normals: list | None
 
 
 @dataclass(frozen=True)

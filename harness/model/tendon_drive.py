@@ -20,6 +20,7 @@ fraction of critical for that mode.
 
 from __future__ import annotations
 
+from bisect import bisect_right
 from functools import lru_cache
 
 import numpy as np
@@ -118,7 +119,9 @@ class TendonDrive:
             self.reset(np.asarray(excursion_m, dtype=float))
         stretch, k, c = self.max_stretch_m, self.stiffness_n_per_m, self.damping_ns_per_m
         cap, dt, lag = self.max_tension_n, self.timestep_s, self._lag
-        rate_at, full = self.profile.rate_scalar, self.profile.full_excursion_m
+        # the profile's `rate_scalar`, inlined: four lookups a step
+        knots, rates, full = self.profile.knots_and_rates()
+        last = len(rates) - 1
         spools, speeds, tensions = [], [], []
         for spool, speed, e, rate in zip(
             self.spool_m.tolist(), self.spool_speed_ms.tolist(), excursion_m, rate_ms, strict=True
@@ -128,8 +131,14 @@ class TendonDrive:
             limit = e + stretch
             if spool >= limit:
                 speed = 0.0
-            spool = _minimum(spool, limit)
-            speed += (rate_at(spool) - speed) * lag
+            if spool > limit or limit != limit:  # np.minimum(spool, limit), NaN propagating
+                spool = limit
+            if spool >= full:
+                command = 0.0
+            else:
+                i = bisect_right(knots, spool) - 1
+                command = rates[0 if i < 0 else (i if i < last else last)]
+            speed += (command - speed) * lag
             t = k * (spool - e)
             t += c * (speed - rate)
             if t < 0.0:  # np.clip(t, 0, cap): NaN stays NaN
@@ -137,15 +146,10 @@ class TendonDrive:
             elif t > cap:
                 t = cap
             spool += speed * dt
-            spools.append(_minimum(spool, full))
+            spools.append(full if spool > full else spool)  # np.minimum (full is finite)
             speeds.append(speed)
             tensions.append(t)
         self.spool_m[:] = spools
         self.spool_speed_ms[:] = speeds
         self.tension_n[:] = tensions
         return tensions
-
-
-def _minimum(a: float, b: float) -> float:
-    """`np.minimum` of two floats: the smaller, NaN if either is NaN."""
-    return a if (a <= b or a != a) else b

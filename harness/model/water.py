@@ -108,7 +108,7 @@ class WaterForces:
         self.blocked = False
         self._law = suction.law() if suction is not None else None
 
-    def _apply_suction(self, adapter, com, rotation, frames) -> tuple[float, ...]:
+    def _apply_suction(self, adapter, com, rotation, positions, normals) -> tuple[float, ...]:
         """Eq. (5) at each orifice: the reactions go to the distal links; returns the net force
         and torque about the COM on the object, (fx, fy, fz, mx, my, mz).
 
@@ -117,10 +117,8 @@ class WaterForces:
         the per-step callers: the step's largest orifice force `step_peak_suction_n` and
         whether any orifice is `blocked` (gap <= 0).
         """
-        positions, rotations = frames
         cx, cy, cz = com.tolist()
         (r00, r01, r02), (r10, r11, r12), (r20, r21, r22) = rotation
-        normals = rotations[:, :, 2].tolist()
         law, query = self._law, self.closest.query_point
         scalar, max_force = law.scalar, law.max_force_n
         links = self.distal_links
@@ -177,6 +175,17 @@ class WaterForces:
             state: the object's state this step.
             rotation: the object's rotation matrix (3, 3), body to world.
             frames: (positions (F, 3), rotations (F, 3, 3)) of the orifices, needed for suction.
+        """
+        if frames is None:
+            self.apply_at(adapter, state, rotation, None, None)
+        else:
+            positions, rotations = frames
+            self.apply_at(adapter, state, rotation, positions, rotations[:, :, 2].tolist())
+
+    def apply_at(self, adapter, state: BodyState, rotation: np.ndarray, positions, normals):
+        """`apply` with the orifices given by their positions (F, 3) and pad normals (the
+        frames' z axes, F float triples), as `EngineAdapter.read_state` gives them; None and
+        None: no suction this step.
 
         The dot products `v . v` and `v R` stay numpy's (BLAS rounds them its own way); the
         rest is float arithmetic that rounds as the element-wise array expressions did.
@@ -196,8 +205,10 @@ class WaterForces:
                 self.drag_n = 0.0
                 force = (0.0, 0.0, 0.0)
         torque = None
-        if self._law is not None and frames is not None:
-            px, py, pz, mx, my, mz = self._apply_suction(adapter, com, rotation.tolist(), frames)
+        if self._law is not None and positions is not None:
+            px, py, pz, mx, my, mz = self._apply_suction(
+                adapter, com, rotation.tolist(), positions, normals
+            )
             fx, fy, fz = (0.0, 0.0, 0.0) if force is None else force
             force = (fx + px, fy + py, fz + pz)
             torque = np.array((mx, my, mz))

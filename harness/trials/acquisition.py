@@ -172,7 +172,8 @@ def _finger_of(link: str) -> str | None:
 class HarnessHooks:
     """Everything the harness does in one step before `adapter.step()`, for every engine.
 
-    Joint state -> tendon and spring torques (`harness.model.hand`); object state -> drag and
+    One read of the engine (`read_state`: joints, object, orifice frames when suction is on);
+    joint state -> tendon and spring torques (`harness.model.hand`); object state -> drag and
     suction (`harness.model.water`); optionally the Table I friction rise while an orifice is
     blocked. `bench/step_overhead.py` times exactly this against bare stepping.
     """
@@ -213,17 +214,15 @@ class HarnessHooks:
     def __call__(self, t_s: float):
         """Set this step's torques and forces; returns the object state and joint angles."""
         adapter = self.adapter
-        q, qd = adapter.joint_state()
+        q, qd, state, positions, normals = adapter.read_state("object", self.suction)
         tau = self.tendon.torques(t_s, q, qd)
         if self.finger_water is not None:
-            positions, rotations = adapter.link_poses(self.finger_water.links)
-            tau = tau + self.finger_water.torques(positions, rotations, qd)
+            links, rotations = adapter.link_poses(self.finger_water.links)
+            tau = tau + self.finger_water.torques(links, rotations, qd)
         adapter.set_joint_torques(tau)
-        state = adapter.body_state("object")
         water = self.water
         if water is not None:
-            frames = adapter.frame_poses() if self.suction else None
-            water.apply(adapter, state, quat_to_matrix(state.quat_wxyz), frames)
+            water.apply_at(adapter, state, quat_to_matrix(state.quat_wxyz), positions, normals)
             if water.drag_n > self.peak_drag_n:
                 self.peak_drag_n = water.drag_n
             if self.suction:
