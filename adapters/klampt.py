@@ -74,7 +74,7 @@ from typing import Any, ClassVar
 import klampt
 import numpy as np
 
-from suctionbench.adapters.base import read_state_from_parts
+from suctionbench.adapters.base import StepState, read_state_from_parts
 from suctionbench.adapters.klampt_model import (
     MIN_CORE_M,
     PAIR_FRICTION_FACTOR,
@@ -86,14 +86,7 @@ from suctionbench.adapters.klampt_model import (
     solve_body_mu,
 )
 from suctionbench.harness.model.geometry import quat_to_matrix
-from suctionbench.harness.model.scene import (
-    BodySpec,
-    BodyState,
-    Capabilities,
-    Contact,
-    Scene,
-    StepState,
-)
+from suctionbench.harness.model.scene import BodySpec, BodyState, Capabilities, Contact, Scene
 
 _HAND = "hand"
 _MAX_SPEED_MS = 100.0
