@@ -65,7 +65,8 @@ class ProjectedArea:
         """The projected area for a unit direction (body frame)."""
         if self.shape == "sphere":
             return self._end
-        x, y, z = (abs(c) for c in np.asarray(direction_local, dtype=float).tolist())
+        x, y, z = np.asarray(direction_local, dtype=float).tolist()
+        x, y, z = abs(x), abs(y), abs(z)
         if self.shape == "cylinder":
             return self._side * math.sqrt(max(0.0, 1.0 - z * z)) + self._end * z
         fx, fy, fz = self._faces
