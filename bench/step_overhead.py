@@ -9,8 +9,12 @@ trajectory). Reported: microseconds per step and their ratio.
 
     .venv/bin/python bench/step_overhead.py [--json] [--engines mujoco,pybullet,dart,klampt]
 
-Targets (issue 3): ratio <= 2.0 for MuJoCo, <= 1.5 for PyBullet and DART. Klamp't (issue 11)
-has no target: its step in contact costs 1-4 ms, so the harness's share is small.
+Targets (issue 12): ratio <= 1.5 for MuJoCo, <= 1.35 for PyBullet and DART (issue 3 had 2.0 and
+1.5). Klamp't (issue 11) has no target: its step in contact costs 1-4 ms, so the harness's share
+is small. The hooks read the engine once per step (`read_state`) and do their per-finger and
+per-orifice arithmetic in plain floats; the forces are those of the array code to the bit
+(`tests/harness/test_step_identity.py`). On a shared machine the ratio moves with the load
+(Python and engine code slow down unequally): compare runs made back to back.
 """
 
 from __future__ import annotations
