@@ -132,6 +132,7 @@ class TendonHand:
         self.closing_time_s = m.closing_time_s if closing_time_s is None else closing_time_s
         self.full_excursion_m = self.routing @ self.u_max
         self._s_open = self.routing @ self.q_open
+        self._s_open_list = self._s_open.tolist()
         self._spring_quadratic = self.stiffness * self.beta / (2.0 * self.u_max)
         self.max_tension_n = max_tension_n(hand.urdf_path, m)
         self.nominal_rate_ms = float(self.full_excursion_m.max()) / self.closing_time_s
@@ -197,9 +198,8 @@ class TendonHand:
         the rest is plain floats over the 12 joints, rounding exactly as the array expression
         r T - (P + u (k - k beta u / (2 u_max))) - c qd (`spring_torque`) does element-wise.
         """
-        s = self.routing @ q - self._s_open
-        sd = self.routing @ qd
-        tension = self.drive.advance(s.tolist(), sd.tolist())
+        s = [x - x0 for x, x0 in zip((self.routing @ q).tolist(), self._s_open_list, strict=True)]
+        tension = self.drive.advance(s, (self.routing @ qd).tolist())
         total = sum(tension)
         if total != total:  # a NaN tension: r T sums it into every joint
             self._tau[:] = np.nan

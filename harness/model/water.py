@@ -63,9 +63,12 @@ class ProjectedArea:
 
     def __call__(self, direction_local) -> float:
         """The projected area for a unit direction (body frame)."""
+        return self.of(*np.asarray(direction_local, dtype=float).tolist())
+
+    def of(self, x: float, y: float, z: float) -> float:
+        """`__call__` for a direction given as three floats."""
         if self.shape == "sphere":
             return self._end
-        x, y, z = np.asarray(direction_local, dtype=float).tolist()
         x, y, z = abs(x), abs(y), abs(z)
         if self.shape == "cylinder":
             return self._side * math.sqrt(max(0.0, 1.0 - z * z)) + self._end * z
@@ -197,7 +200,8 @@ class WaterForces:
             v = state.linear_velocity_ms
             speed = math.sqrt(v @ v)
             if speed > 0.0:
-                area = self.projected_area((v @ rotation) / speed)
+                lx, ly, lz = (v @ rotation).tolist()
+                area = self.projected_area.of(lx / speed, ly / speed, lz / speed)
                 self.drag_n = self.half_rho_cd * area * speed * speed
                 scale = -self.half_rho_cd * area * speed
                 vx, vy, vz = v.tolist()
