@@ -174,6 +174,9 @@ class ClosestPoint:
             if rho > r and abs(z) <= half:
                 s = r / rho
                 return rho - r, x * s, y * s, z
+            inside = self._cylinder_inside(x, y, z)
+            if inside is not None:
+                return inside
         elif shape == "sphere":
             r = self._radius_m
             n = math.sqrt(x * x + y * y + z * z)
@@ -183,6 +186,22 @@ class ClosestPoint:
         signed, closest = self.query(np.array([[x, y, z]]))
         cx, cy, cz = closest[0].tolist()
         return float(signed[0]), cx, cy, cz
+
+    def _cylinder_inside(self, x: float, y: float, z: float) -> tuple[float, ...] | None:
+        """`query` of a point inside the cylinder (an orifice pressed into the wall by a soft
+        contact), in floats: what `_extruded` on `_disc_2d` computes there, operation for
+        operation; None elsewhere (and where `_cylinder`'s np.hypot test would take its own
+        fast branch)."""
+        r, half = self._radius_m, self._half_length_m
+        rho = math.sqrt(x * x + y * y)  # `_disc_2d`'s radius, not hypot
+        d2, dz = rho - r, abs(z) - half
+        if not (d2 <= 0.0 and dz <= 0.0) or not np.hypot(x, y) <= r:
+            return None
+        if dz > d2:  # the end cap is nearer
+            return dz, x, y, (1.0 if z > 0.0 else -1.0 if z < 0.0 else 0.0) * half
+        if rho > 0.0:
+            return d2, x / rho * r, y / rho * r, z
+        return d2, 1.0 * r, 0.0 * r, z
 
     def _cylinder(self, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Cylinder: the common case of the per-step loop, in as few array operations as

@@ -117,3 +117,24 @@ def test_float_query_equals_the_vectorised_reference(shape, dims):
         gap, cx, cy, cz = closest.query_point(*p.tolist())
         assert gap == pytest.approx(s, abs=1e-12)
         np.testing.assert_allclose((cx, cy, cz), c, atol=1e-12)
+
+
+@pytest.mark.parametrize("dims", [(0.024, 0.1), (0.03, 0.02)])  # the 48 mm tube; a short disc
+def test_point_pressed_into_a_cylinder_gets_the_array_answer_to_the_bit(dims):
+    # MuJoCo's soft contacts press orifices into the tube: the float path of that case must
+    # round as the array code it replaced (`_extruded`), wall and end cap alike
+    radius_m, length_m = dims
+    body = make_body("object", "cylinder", {"radius_m": radius_m, "length_m": length_m}, 0.1)
+    closest = ClosestPoint(body)
+    scale = np.array((radius_m, radius_m, 0.5 * length_m))
+    points = np.random.default_rng(5).uniform(-0.99, 0.99, size=(2500, 3)) * scale
+    points = points[np.hypot(points[:, 0], points[:, 1]) < radius_m]  # inside, not just in a box
+    points[0] = (0.0, 0.0, 0.3 * scale[2])  # on the axis
+    caps = 0
+    for p in points:
+        x, y, z = p.tolist()
+        signed, reference = closest.query(p[None, :])
+        assert closest.query_point(x, y, z) == (float(signed[0]), *reference[0].tolist())
+        caps += abs(reference[0][2]) == 0.5 * length_m
+    assert caps > 100  # both faces are exercised: end caps ...
+    assert caps < len(points) - 100  # ... and the wall
