@@ -78,6 +78,7 @@ from typing import Any, ClassVar
 import klampt
 import numpy as np
 
+from suctionbench.adapters.base import StepState, read_state_from_parts
 from suctionbench.adapters.klampt_model import (
     MIN_CORE_M,
     PAIR_FRICTION_FACTOR,
@@ -549,6 +550,10 @@ class KlamptAdapter:
         r9, t = body.getObjectTransform()
         w, v = body.getObjectVelocity()
         return BodyState(np.array(t), quat_from_colmajor(r9), np.array(v), np.array(w))
+
+    def read_state(self, body: str, frames: bool = True) -> StepState:
+        """`EngineAdapter.read_state`, from the single reads."""
+        return read_state_from_parts(self, body, frames)
 
     def set_body_state(self, name: str, state: BodyState) -> None:
         """Teleport a free body (pose and twist); rebuilds the Simulator."""

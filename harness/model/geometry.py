@@ -132,6 +132,9 @@ class ClosestPoint:
         self.shape = body.shape
         dims = dict(body.dims)
         self._dims = dims
+        # the float path's constants (`query_point`), as `query` computes them
+        self._radius_m = dims.get("radius_m")
+        self._half_length_m = 0.5 * dims["length_m"] if "length_m" in dims else None
         if body.shape == "prism":
             corners = prism_vertices_2d(dims["vertex_angle_rad"], dims["side_length_m"])
             self._a = corners
@@ -164,15 +167,18 @@ class ClosestPoint:
         beside a cylinder's wall, in front of one box face) are computed here; every other
         case falls back to `query`. Tested equal to `query` to 1e-12.
         """
-        d = self._dims
-        if self.shape == "cylinder":
-            r, half = d["radius_m"], 0.5 * d["length_m"]
+        shape = self.shape
+        if shape == "cylinder":
+            r, half = self._radius_m, self._half_length_m
             rho = math.hypot(x, y)
             if rho > r and abs(z) <= half:
                 s = r / rho
                 return rho - r, x * s, y * s, z
-        elif self.shape == "sphere":
-            r = d["radius_m"]
+            inside = self._cylinder_inside(x, y, z)
+            if inside is not None:
+                return inside
+        elif shape == "sphere":
+            r = self._radius_m
             n = math.sqrt(x * x + y * y + z * z)
             if n > 0.0:
                 s = r / n
@@ -180,6 +186,22 @@ class ClosestPoint:
         signed, closest = self.query(np.array([[x, y, z]]))
         cx, cy, cz = closest[0].tolist()
         return float(signed[0]), cx, cy, cz
+
+    def _cylinder_inside(self, x: float, y: float, z: float) -> tuple[float, ...] | None:
+        """`query` of a point inside the cylinder (an orifice pressed into the wall by a soft
+        contact), in floats: what `_extruded` on `_disc_2d` computes there, operation for
+        operation; None elsewhere (and where `_cylinder`'s np.hypot test would take its own
+        fast branch)."""
+        r, half = self._radius_m, self._half_length_m
+        rho = math.sqrt(x * x + y * y)  # `_disc_2d`'s radius, not hypot
+        d2, dz = rho - r, abs(z) - half
+        if not (d2 <= 0.0 and dz <= 0.0) or not np.hypot(x, y) <= r:
+            return None
+        if dz > d2:  # the end cap is nearer
+            return dz, x, y, (1.0 if z > 0.0 else -1.0 if z < 0.0 else 0.0) * half
+        if rho > 0.0:
+            return d2, x / rho * r, y / rho * r, z
+        return d2, 1.0 * r, 0.0 * r, z
 
     def _cylinder(self, p: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Cylinder: the common case of the per-step loop, in as few array operations as
@@ -253,11 +275,11 @@ def quat_to_matrix(quat_wxyz: np.ndarray) -> np.ndarray:
     """Rotation matrix of a unit quaternion (w, x, y, z)."""
     w, x, y, z = np.asarray(quat_wxyz, dtype=float).tolist()  # floats: numpy scalars are slow
     return np.array(
-        [
-            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
-        ]
+        (
+            (1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)),
+            (2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)),
+            (2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)),
+        )
     )
 
 
