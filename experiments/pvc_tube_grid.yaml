@@ -26,13 +26,10 @@ sweep:
   rays: {angles_deg: [12, 30], resolution_m: 0.002, max_reach_m: 0.16}
 # DART's default Dantzig solver holds only 0.8-0.9 of the set mu with two contacts on a free
 # body (experiments/triangle_pinch.yaml); a grasp holds the object by many contacts, so the
-# grasp trials use NSGS, which gives the set mu (docs/faithful_acquisition.md). In a held
-# grasp NSGS never meets its tolerance and runs to its sweep cap; 30 sweeps (its default is
-# 100) keep the set mu in the fidelity checks (box breakaway 1.014 mu at 0 and 45 deg, pinch
-# ejection +0.9 % of eq. 7) at a quarter of the cost (adapters/dart.py). Rerun with
-# `solver: {}` to see the Dantzig numbers.
+# grasp trials use NSGS, which gives the set mu, at about 8x the wall time of a DART trial
+# (docs/faithful_acquisition.md). Rerun with `solver: {}` to see the Dantzig numbers.
 solver:
-  dart: {lcp_solver: nsgs, nsgs_max_sweeps: 30}
+  dart: {lcp_solver: nsgs}
 claims:
   - pvc_tube_grid.suction_gain_pct
   - pvc_tube_grid.drag_gain_pct
