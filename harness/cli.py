@@ -249,7 +249,20 @@ def _cmd_reproduce(args) -> int:
         raise _stopped_writing(out, exc) from None
 
 
-def _add_execution_args(parser, default_engines: tuple[str, ...] | None = None) -> None:
+def _cmd_contact_study(args) -> int:
+    from suctionbench.harness.contact_study import run_study
+
+    out = Path(args.out) if args.out else Path("results/runs") / f"contact-study-{args.profile}"
+    _usable_out_dir(out)
+    try:
+        return run_study(profile=args.profile, out=out, **_execution(args))
+    except OSError as exc:
+        raise _stopped_writing(out, exc) from None
+
+
+def _add_execution_args(
+    parser, default_engines: tuple[str, ...] | None = None, contact: bool = True
+) -> None:
     parser.add_argument(
         "--engines",
         type=_engines_arg,
@@ -265,6 +278,8 @@ def _add_execution_args(parser, default_engines: tuple[str, ...] | None = None) 
         "--scheduler", default=None, help="Dask scheduler address (default: a LocalCluster)"
     )
     parser.add_argument("--out", default=None, help="output directory")
+    if not contact:
+        return
     parser.add_argument(
         "--contact",
         choices=tuple(CONTACT_PROFILES),
@@ -366,6 +381,14 @@ def build_parser() -> argparse.ArgumentParser:
     rep = sub.add_parser("reproduce", help="run every paper experiment, score, report")
     _add_execution_args(rep, REPRODUCE_ENGINES)
     rep.set_defaults(func=_cmd_reproduce)
+
+    study = sub.add_parser(
+        "contact-study",
+        help="the contact probe and the PVC grid with default and matched contact, and their "
+        "report (issue 13)",
+    )
+    _add_execution_args(study, contact=False)
+    study.set_defaults(func=_cmd_contact_study)
     return parser
 
 
