@@ -131,9 +131,8 @@ def write_study_report(out_dir: Path, profile: str | None = None, engines=None) 
         "# Contact finding: PVC suction gain vs the pad's resting gap (issue 13)",
         "",
         f"Profile `{profile}`; engines {', '.join(engines or table['engine'])}. Runs: "
-        + ", ".join(
-            f"`{run_dir_name(n, s)}`" for n in (PROBE, GRID) for s in finding.SETTINGS
-        ),
+        + ", ".join(f"`{run_dir_name(n, s)}`" for n in (PROBE, GRID) for s in finding.SETTINGS)
+        + ".",
         "",
         f"Gap and stiffness: the contact probe on the **{finding.STUDY_SURFACE}** (the 48 mm "
         "PVC tube the fingertip presses in the grid, Sec. IV-A) at "

@@ -190,3 +190,53 @@ def test_figures_draw_from_hand_made_tables():
     fig, note = draw_gain_vs_gap(table, "tube")
     assert note == ""
     assert len(fig.axes[0].get_lines()) == 4 + 1  # 2 engines x 2 settings, and the x = 0 line
+
+
+def test_spread_sentence_when_matching_brings_every_engine_to_one_gain():
+    table = _hand_table(
+        {"mujoco": 13.3, "pybullet": 0.0}, {"mujoco": 0.0, "pybullet": 0.0},
+        {"mujoco": -1.4286e-3, "pybullet": -1.09e-5}, {"mujoco": -2.01e-5, "pybullet": -2.1e-5},
+    )  # fmt: skip
+    sentence = spread_sentence(table)
+    assert "0.0 points with matched contact (every engine +0.0 %)" in sentence
+    assert "removes 13.3 points (100 % of it) and 0.0 remain" in sentence
+
+
+@pytest.mark.slow
+def test_contact_study_at_the_ci_profile_in_mujoco_and_pybullet(tmp_path, capsys):
+    """The whole study, real engines (about 100 s on one core): four runs, the report, resume."""
+    from suctionbench.adapters.contact_profiles import MATCHED_GAP_TOLERANCE_M
+    from suctionbench.harness.cli import main
+    from suctionbench.harness.contact_study import (
+        GAIN_FIGURE,
+        OUTLINE_FIGURE,
+        REPORT_FILE,
+        study_data,
+    )
+
+    out = tmp_path / "study"
+    argv = ["contact-study", "--profile", "ci", "--engines", "mujoco,pybullet", "--workers", "1",
+            "--out", str(out)]  # fmt: skip
+    assert main(argv) == 0
+    for sub in ("contact_compliance-default", "contact_compliance-matched",
+                "pvc_tube_grid-default", "pvc_tube_grid-matched"):  # fmt: skip
+        assert (out / sub / "trials.parquet").is_file()
+    assert (out / "figures" / GAIN_FIGURE).stat().st_size > 10_000
+    assert (out / "figures" / OUTLINE_FIGURE).stat().st_size > 10_000
+    table, probes, grids = study_data(out)
+    assert list(table["engine"]) == ["mujoco", "pybullet"]
+    assert np.isfinite(table[["gain_default_pct", "gain_matched_pct"]].to_numpy()).all()
+    # MuJoCo's default soft contact sinks the pad over a millimetre into the tube at 1 N; the
+    # matched profile puts both engines' pads within the gap tolerance of 20 um deep.
+    mujoco = table.set_index("engine").loc["mujoco"]
+    assert mujoco["gap_default_m"] < -1e-3
+    gaps = table["gap_matched_m"].to_numpy()
+    assert np.all(np.abs(gaps + 2e-5) < MATCHED_GAP_TOLERANCE_M)
+    report = (out / REPORT_FILE).read_text()
+    assert spread_sentence(table) in report
+    assert table_markdown(table)[2] in report
+    # The same command again resumes every trial.
+    capsys.readouterr()
+    assert main(argv) == 0
+    err = capsys.readouterr().err
+    assert err.count("(0 new, ") == 4

@@ -179,9 +179,10 @@ def spread_sentence(table: pd.DataFrame, surface: str = STUDY_SURFACE) -> str:
 
     def ends(low: str, high: str, setting: str) -> str:
         col = f"gain_{setting}_pct"
-        return (
-            f"{low} {_value(table, low, col):+.1f} % to {high} {_value(table, high, col):+.1f} %"
-        )
+        lo, hi = _value(table, low, col), _value(table, high, col)
+        if lo == hi:
+            return f"every engine {lo:+.1f} %"
+        return f"{low} {lo:+.1f} % to {high} {hi:+.1f} %"
 
     if d > 0.0:
         share = f" ({100.0 * (d - m) / d:.0f} % of it)"

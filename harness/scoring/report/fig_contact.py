@@ -35,6 +35,11 @@ _CONDITION_LABELS = {
     "drag_suction": "drag + suction",
 }
 _LINESTYLES = {"default": "solid", "matched": "dashed"}
+_LINE_LOOKS = {
+    "default": {"linewidths": 3.2, "alpha": 0.45, "zorder": 2},
+    "matched": {"linewidths": 1.4, "alpha": 1.0, "zorder": 3},
+}
+"""A wide pale default line under a thin dashed matched one: both seen where they coincide."""
 _MARKERS = {"default": "o", "matched": "s"}
 
 
@@ -104,7 +109,7 @@ def draw_outlines(
     Returns:
         The figure and a note ("" when drawn with data).
     """
-    fig = _new_figure(4.0 * len(CONDITIONS), 4.6)
+    fig = _new_figure(4.0 * len(CONDITIONS), 3.6)
     drawn = 0
     engines: set[str] = set()
     axes = [fig.add_subplot(1, len(CONDITIONS), j + 1) for j in range(len(CONDITIONS))]
@@ -121,7 +126,7 @@ def draw_outlines(
                 continue
             ax.contour(
                 100 * x, 100 * y, grid, levels=[0.5], colors=[_color(engine)],
-                linestyles=_LINESTYLES.get(setting, "dotted"), linewidths=1.6,
+                linestyles=_LINESTYLES.get(setting, "dotted"), **_LINE_LOOKS.get(setting, {}),
             )  # fmt: skip
             drawn += 1
     for ax, condition in zip(axes, CONDITIONS, strict=True):
@@ -135,14 +140,22 @@ def draw_outlines(
             _not_run(ax)
     handles = [Line2D([], [], color=_color(e), lw=2, label=e) for e in sorted(engines)]
     handles += [
-        Line2D([], [], color="0.3", ls=ls, lw=1.6, label=f"{s} contact")
+        Line2D(
+            [],
+            [],
+            color="0.3",
+            ls=ls,
+            lw=_LINE_LOOKS[s]["linewidths"],
+            alpha=_LINE_LOOKS[s]["alpha"],
+            label=f"{s} contact",
+        )  # fmt: skip
         for s, ls in _LINESTYLES.items()
         if s in runs
     ]
     if handles:
         fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=8)
     fig.suptitle("PVC tube grasp regions (Fig. 7 style outlines): default vs matched contact")
-    fig.subplots_adjust(bottom=0.2, top=0.86, wspace=0.25)
+    fig.subplots_adjust(bottom=0.22, top=0.86, wspace=0.25)
     return fig, "" if drawn else "not run"
 
 
