@@ -112,7 +112,11 @@ def draw_outlines(
     fig = _new_figure(4.0 * len(CONDITIONS), 3.6)
     drawn = 0
     engines: set[str] = set()
-    axes = [fig.add_subplot(1, len(CONDITIONS), j + 1) for j in range(len(CONDITIONS))]
+    axes = [fig.add_subplot(1, len(CONDITIONS), 1)]
+    axes += [
+        fig.add_subplot(1, len(CONDITIONS), j + 1, sharex=axes[0], sharey=axes[0])
+        for j in range(1, len(CONDITIONS))
+    ]  # one scale: the regions of the three conditions compare across panels too
     for setting, (table, params) in runs.items():
         step = _grid_step(params)
         if step is None:
