@@ -87,12 +87,11 @@ from suctionbench.harness.physics import (
     WATER_DENSITY_KGM3,
     Orifice,
     Pump,
-    SuctionModel,
     critical_angle,
-    friction_coefficient,
     pinch_squeeze_limit,
 )
 from suctionbench.harness.trials import rig
+from suctionbench.harness.trials.pinch_contact import PrismContact
 from suctionbench.harness.trials.stepping import Stop, run_steps
 
 CONDITIONS = ("no_suction", "suction")
@@ -112,7 +111,7 @@ PADS = ("pad_left", "pad_right")
 
 
 @dataclass(frozen=True)
-class PinchTrial:
+class PinchTrial(PrismContact):
     """One pinch test (vertex angle x condition x friction state x engine): a hashable record.
 
     Attributes:
@@ -179,32 +178,6 @@ class PinchTrial:
         if not 0.0 < self.vertex_angle_deg < 90.0:
             raise ValueError("vertex_angle_deg must be in (0, 90)")
 
-    @property
-    def alpha_rad(self) -> float:
-        """The vertex angle alpha [rad]."""
-        return math.radians(self.vertex_angle_deg)
-
-    @property
-    def contact_medium(self) -> str:
-        """The Table I row of the pad-prism contact (module docstring)."""
-        if self.condition == "suction" and self.friction_under_suction:
-            return "suction"
-        return self.medium
-
-    @property
-    def mu(self) -> float:
-        """The pad-prism friction coefficient (Table I mean)."""
-        return friction_coefficient(self.material, self.contact_medium, self.friction_state)
-
-    def suction_model(self) -> SuctionModel | None:
-        """The fingertip suction law, None without suction."""
-        return rig.suction_model(self) if self.condition == "suction" else None
-
-    @property
-    def suction_force_n(self) -> float:
-        """F_s of eq. (7): the sealed orifice's pull, the pump's F_max; 0 without suction."""
-        model = self.suction_model()
-        return 0.0 if model is None else model.pump.max_force_n
 
 
 @dataclass
