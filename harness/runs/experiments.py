@@ -85,6 +85,21 @@ def _object_params(exp: Experiment):
     )
 
 
+def _suction_fields(exp: Experiment) -> dict[str, float]:
+    """The pump and orifice of eq. (5) and the medium's density, as a trial record takes them:
+    Q_max [m^3/s], F_max [N], d1 and d2 [m] (the orifice from its area, Sec. II-B), rho."""
+    from suctionbench.harness.physics import Orifice
+
+    orifice = Orifice.from_area(exp.orifice.area_mm2 * 1e-6, exp.orifice.pad_width_m)
+    return {
+        "max_flow_m3s": exp.pump.max_flow_lpm * 1e-3 / 60.0,
+        "max_force_n": exp.pump.max_force_n,
+        "orifice_diameter_m": orifice.diameter_m,
+        "pad_width_m": orifice.pad_width_m,
+        "density_kgm3": exp.medium.density_kgm3,
+    }
+
+
 def _axis(values, default):
     return list(values) if values else [default]
 
@@ -163,19 +178,13 @@ def _acquisition(exp: Experiment, engines: list[str]) -> list:
 
 
 def _suction_curve(exp: Experiment, engines: list[str]) -> list:
-    from suctionbench.harness.physics import Orifice
     from suctionbench.harness.trials.suction_curve import SuctionCurveTrial
 
-    orifice = Orifice.from_area(exp.orifice.area_mm2 * 1e-6, exp.orifice.pad_width_m)
     return [
         SuctionCurveTrial(
             engine=engine,
             gap_m=gap,
-            max_flow_m3s=exp.pump.max_flow_lpm * 1e-3 / 60.0,
-            max_force_n=exp.pump.max_force_n,
-            orifice_diameter_m=orifice.diameter_m,
-            pad_width_m=orifice.pad_width_m,
-            density_kgm3=exp.medium.density_kgm3,
+            **_suction_fields(exp),
             timestep_s=exp.timing.timestep_s,
             seed=seed,
             solver=solver,
@@ -215,11 +224,9 @@ def _friction(exp: Experiment, engines: list[str]) -> list:
 def _pinch(exp: Experiment, engines: list[str]) -> list:
     if exp.rig == "hand":
         return _hand_pinch(exp, engines)
-    from suctionbench.harness.physics import Orifice
     from suctionbench.harness.trials.pinch import PinchTrial
 
     o = exp.object
-    orifice = Orifice.from_area(exp.orifice.area_mm2 * 1e-6, exp.orifice.pad_width_m)
     states = _axis(exp.sweep.friction_states, exp.friction_state)
     return [
         PinchTrial(
@@ -235,11 +242,7 @@ def _pinch(exp: Experiment, engines: list[str]) -> list:
             side_length_m=o.side_length_m,
             length_m=o.length_m,
             mass_kg=o.mass_kg,
-            max_flow_m3s=exp.pump.max_flow_lpm * 1e-3 / 60.0,
-            max_force_n=exp.pump.max_force_n,
-            orifice_diameter_m=orifice.diameter_m,
-            pad_width_m=orifice.pad_width_m,
-            density_kgm3=exp.medium.density_kgm3,
+            **_suction_fields(exp),
             friction_under_suction=exp.friction_under_suction,
             timestep_s=exp.timing.timestep_s,
             # Sec. V-B: "We assume that suction flow does not apply an adhesive contact force":
@@ -260,20 +263,14 @@ def _pinch(exp: Experiment, engines: list[str]) -> list:
 
 
 def _contact_probe(exp: Experiment, engines: list[str]) -> list:
-    from suctionbench.harness.physics import Orifice
     from suctionbench.harness.trials.contact_probe import ContactProbeTrial
 
-    orifice = Orifice.from_area(exp.orifice.area_mm2 * 1e-6, exp.orifice.pad_width_m)
     return [
         ContactProbeTrial(
             engine=engine,
             surface=surface,
             normal_force_n=force,
-            max_flow_m3s=exp.pump.max_flow_lpm * 1e-3 / 60.0,
-            max_force_n=exp.pump.max_force_n,
-            orifice_diameter_m=orifice.diameter_m,
-            pad_width_m=orifice.pad_width_m,
-            density_kgm3=exp.medium.density_kgm3,
+            **_suction_fields(exp),
             timestep_s=exp.timing.timestep_s,
             seed=seed,
             solver=solver,
@@ -291,11 +288,9 @@ def _contact_probe(exp: Experiment, engines: list[str]) -> list:
 def _hand_pinch(exp: Experiment, engines: list[str]) -> list:
     """The pinch by the hand (`harness.trials.hand_pinch`): the tendon squeezes, the reaction of
     suction goes on the fingers (as in the acquisition trials)."""
-    from suctionbench.harness.physics import Orifice
     from suctionbench.harness.trials.hand_pinch import HandPinchTrial
 
     o = exp.object
-    orifice = Orifice.from_area(exp.orifice.area_mm2 * 1e-6, exp.orifice.pad_width_m)
     states = _axis(exp.sweep.friction_states, exp.friction_state)
     return [
         HandPinchTrial(
@@ -309,11 +304,7 @@ def _hand_pinch(exp: Experiment, engines: list[str]) -> list:
             actuator_limit_n=exp.timing.max_squeeze_n,
             ramp_rate_ns=exp.timing.ramp_rate_ns,
             length_m=o.length_m,
-            max_flow_m3s=exp.pump.max_flow_lpm * 1e-3 / 60.0,
-            max_force_n=exp.pump.max_force_n,
-            orifice_diameter_m=orifice.diameter_m,
-            pad_width_m=orifice.pad_width_m,
-            density_kgm3=exp.medium.density_kgm3,
+            **_suction_fields(exp),
             friction_under_suction=exp.friction_under_suction,
             timestep_s=exp.timing.timestep_s,
             seed=seed,
