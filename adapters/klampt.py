@@ -78,7 +78,7 @@ from typing import Any, ClassVar
 import klampt
 import numpy as np
 
-from suctionbench.adapters.base import StepState, read_state_from_parts
+from suctionbench.adapters.base import AdapterBase
 from suctionbench.adapters.klampt_model import (
     MIN_CORE_M,
     PAIR_FRICTION_FACTOR,
@@ -120,7 +120,7 @@ def _quiet():
             os.close(fd)
 
 
-class KlamptAdapter:
+class KlamptAdapter(AdapterBase):
     """Klamp't's `Simulator` over one `WorldModel`: the URDF hand, objects and terrains."""
 
     name: ClassVar[str] = "klampt"
@@ -137,16 +137,9 @@ class KlamptAdapter:
     """Solver settings; `solver=` overrides any of these keys (module docstring: why each)."""
 
     def __init__(self, solver: dict[str, Any] | None = None):
-        unknown = sorted(set(solver or {}) - set(self.DEFAULT_SOLVER))
-        if unknown:
-            raise ValueError(
-                f"unknown Klamp't solver setting(s) {unknown}; valid: "
-                f"{', '.join(self.DEFAULT_SOLVER)}"
-            )
-        self._solver = {**self.DEFAULT_SOLVER, **(solver or {})}
+        super().__init__(solver)
         if not float(self._solver["collision_padding_m"]) >= 0.0:
             raise ValueError("collision_padding_m must be >= 0")
-        self._scene: Scene | None = None
         self._sim = None
         self._dt, self._steps = 0.0, 0  # time_s reads 0 before build
 
@@ -447,11 +440,6 @@ class KlamptAdapter:
 
         return f"klampt {version('klampt')}"
 
-    def solver_settings(self) -> dict[str, Any]:
-        """The solver settings in use (defaults merged with overrides) and the time step."""
-        dt = self._scene.timestep_s if self._scene is not None else None
-        return {**self._solver, "timestep_s": dt}
-
     def capabilities(self) -> Capabilities:
         """What Klamp't does natively."""
         return Capabilities(
@@ -550,10 +538,6 @@ class KlamptAdapter:
         r9, t = body.getObjectTransform()
         w, v = body.getObjectVelocity()
         return BodyState(np.array(t), quat_from_colmajor(r9), np.array(v), np.array(w))
-
-    def read_state(self, body: str, frames: bool = True) -> StepState:
-        """`EngineAdapter.read_state`, from the single reads."""
-        return read_state_from_parts(self, body, frames)
 
     def set_body_state(self, name: str, state: BodyState) -> None:
         """Teleport a free body (pose and twist); rebuilds the Simulator."""
