@@ -6,11 +6,11 @@ every pair see its table μ, an adapter for such an engine solves for per-body v
 combination is the table: the inverse of the engine's combination rule. Each rule's inverse is
 one pure function here (no engine import, no adapter state):
 
-    * `per_body_mu_for_product_rule`: μ_pair = μ_a · μ_b (Bullet's lateral friction).
+    * `per_body_mu_for_product_rule`: μ_pair = μ_a · μ_b (Bullet's lateral friction);
+    * `per_body_mu_for_harmonic_rule`: μ_pair = c · 2/(1/μ_a + 1/μ_b) (Klamp't: the harmonic
+      mean times its "pyramid correction" c = 0.707, measured in ENGINE_NOTES).
 
-An engine with another rule adds its own inverse beside it, e.g. Klamp't, whose pair μ is
-0.707 · 2/(1/μ_a + 1/μ_b) (the harmonic mean times a "pyramid correction", measured in
-ENGINE_NOTES).
+An engine with another rule adds its own inverse beside them.
 
 A pair missing from the table has μ 1.0 (as `Scene.pair_mu`). Pairs of two fixed bodies are
 left out: a static body never collides with another.
@@ -90,3 +90,44 @@ def per_body_mu_for_product_rule(
     raise ValueError(
         f"{engine} multiplies per-body friction: no per-body μ reproduces the pair table {table}"
     )
+
+
+def per_body_mu_for_harmonic_rule(
+    entities: list[str],
+    fixed: set[str],
+    pair_mu: Mapping[frozenset[str], float],
+    factor: float,
+    *,
+    engine: str = "the engine",
+) -> dict[str, float]:
+    """Per-body μ whose combination factor · 2/(1/μa + 1/μb) is every pair's μ.
+
+    Linear in u = 1/μ: u_a + u_b = 2 · factor / μ_ab for every pair that can touch (two fixed
+    bodies never do; an unlisted pair has μ 1), solved by least squares (the minimum-norm
+    solution gives two bodies the same μ). A table no positive per-body values reproduce is a
+    `ValueError`.
+    """
+    if len(entities) == 1:
+        return {entities[0]: 1.0}
+    pairs = [
+        (a, b)
+        for i, a in enumerate(entities)
+        for b in entities[i + 1 :]
+        if not (a in fixed and b in fixed)
+    ]
+    mu = np.array([pair_mu.get(frozenset(p), 1.0) for p in pairs])
+    if not np.all(mu > 0.0):
+        raise ValueError(f"{engine}'s harmonic-mean friction needs every pair μ > 0: {pairs}")
+    col = {n: k for k, n in enumerate(entities)}
+    a_mat = np.zeros((len(pairs), len(entities)))
+    for k, (a, b) in enumerate(pairs):
+        a_mat[k, col[a]] = a_mat[k, col[b]] = 1.0
+    rhs = 2.0 * factor / mu
+    u = np.linalg.lstsq(a_mat, rhs, rcond=None)[0]
+    if not (np.all(u > 0.0) and np.allclose(a_mat @ u, rhs, rtol=1e-12, atol=0.0)):
+        table = {f"{a}-{b}": float(m) for (a, b), m in zip(pairs, mu, strict=True)}
+        raise ValueError(
+            f"{engine} combines per-body friction by a harmonic mean: no per-body μ "
+            f"reproduces the pair table {table}"
+        )
+    return {n: float(1.0 / u[col[n]]) for n in entities}

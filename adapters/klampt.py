@@ -20,8 +20,9 @@ Quirks corrected, one line each, at the conversion that handles them (ENGINE_NOT
     * `applyForceAtPoint`/`applyWrench` are hooks for one `simulate()` call (on each substep):
       forces are set again every step; a force on a virtual link goes to its parent;
     * friction combines as 0.707 × the harmonic mean of the two bodies' μ: the bodies' μ are
-      solved (`klampt_model.solve_body_mu`) so that every pair gets the harness's μ; ODE's
-      pyramid (`dContactApprox1`) then breaks away at μ along its axes, √2 μ between them;
+      solved (`friction_rules.per_body_mu_for_harmonic_rule`) so that every pair gets the
+      harness's μ; ODE's pyramid (`dContactApprox1`) then breaks away at μ along its axes, √2 μ
+      between them;
     * restitution 0 on every body (Klamp't: links and terrains 0.1);
     * the instability correction (velocities scaled down when m·v² jumps) is off: thresholds
       1e300 ("inf" is silently not parsed);
@@ -79,6 +80,7 @@ import klampt
 import numpy as np
 
 from suctionbench.adapters.base import AdapterBase
+from suctionbench.adapters.friction_rules import per_body_mu_for_harmonic_rule
 from suctionbench.adapters.klampt_model import (
     MIN_CORE_M,
     PAIR_FRICTION_FACTOR,
@@ -87,7 +89,6 @@ from suctionbench.adapters.klampt_model import (
     klampt_urdf,
     quat_from_colmajor,
     set_twist,
-    solve_body_mu,
 )
 from suctionbench.harness.model.geometry import quat_to_matrix
 from suctionbench.harness.model.scene import BodySpec, BodyState, Capabilities, Contact, Scene
@@ -336,7 +337,9 @@ class KlamptAdapter(AdapterBase):
 
     def _solve_friction(self) -> dict[str, float]:
         fixed = {b.name for b in self._scene.bodies if b.fixed}
-        return solve_body_mu(self._entities(), fixed, self._pair_mu)
+        return per_body_mu_for_harmonic_rule(
+            self._entities(), fixed, self._pair_mu, PAIR_FRICTION_FACTOR, engine="Klamp't"
+        )
 
     def _apply_friction(self) -> None:
         for entity, bodies in self._surfaces.items():

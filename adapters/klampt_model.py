@@ -267,41 +267,6 @@ def body_mesh(body: BodySpec, inset_m: float = 0.0) -> tuple[np.ndarray, np.ndar
     return np.concatenate(all_verts), np.concatenate(all_tris).astype(np.int32)
 
 
-def solve_body_mu(
-    entities: list[str], fixed: set[str], pair_mu: dict[frozenset, float]
-) -> dict[str, float]:
-    """Per-body μ whose combination 0.707 · 2/(1/μa + 1/μb) is every pair's μ.
-
-    Linear in u = 1/μ: u_a + u_b = 2 · 0.707 / μ_ab for every pair that can touch (two fixed
-    bodies never do; an unlisted pair has μ 1), solved by least squares (the minimum-norm
-    solution gives two bodies the same μ). A table no positive per-body values reproduce is a
-    `ValueError`.
-    """
-    if len(entities) == 1:
-        return {entities[0]: 1.0}
-    pairs = [
-        (a, b)
-        for i, a in enumerate(entities)
-        for b in entities[i + 1 :]
-        if not (a in fixed and b in fixed)
-    ]
-    mu = np.array([pair_mu.get(frozenset(p), 1.0) for p in pairs])
-    if not np.all(mu > 0.0):
-        raise ValueError(f"Klamp't's harmonic-mean friction needs every pair μ > 0: {pairs}")
-    col = {n: k for k, n in enumerate(entities)}
-    a_mat = np.zeros((len(pairs), len(entities)))
-    for k, (a, b) in enumerate(pairs):
-        a_mat[k, col[a]] = a_mat[k, col[b]] = 1.0
-    rhs = 2.0 * PAIR_FRICTION_FACTOR / mu
-    u = np.linalg.lstsq(a_mat, rhs, rcond=None)[0]
-    if not (np.all(u > 0.0) and np.allclose(a_mat @ u, rhs, rtol=1e-12, atol=0.0)):
-        table = {f"{a}-{b}": float(m) for (a, b), m in zip(pairs, mu, strict=True)}
-        raise ValueError(
-            "Klamp't combines per-body friction by a harmonic mean: no per-body μ "
-            f"reproduces the pair table {table}"
-        )
-    return {n: float(1.0 / u[col[n]]) for n in entities}
-
 
 def colmajor(rotation: np.ndarray) -> list[float]:
     """A rotation matrix as Klamp't's so3 element (9 floats, column-major)."""

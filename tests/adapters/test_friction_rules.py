@@ -64,3 +64,23 @@ def test_a_pair_mu_outside_zero_to_max_is_refused(mu):
         ValueError, match=r"pair \(a, b\) μ=.*: Bullet clamps friction to \[0, 10.0\]"
     ):
         per_body_mu_for_product_rule(["a", "b"], _table(a__b=mu), {}, "a", 10.0, engine="Bullet")
+
+
+def test_the_harmonic_rule_inverse_gives_every_pair_its_mu():
+    # Klamp't's rule: mu_ab = 0.707 * 2 / (1/mu_a + 1/mu_b); three bodies, a fixed plate.
+    from suctionbench.adapters.friction_rules import per_body_mu_for_harmonic_rule
+
+    table = _table(hand__tube=0.5, hand__plate=0.3, tube__plate=0.375)
+    body = per_body_mu_for_harmonic_rule(["hand", "tube", "plate"], {"plate"}, table, 0.707)
+    for a, b in combinations(body, 2):
+        combined = 0.707 * 2.0 / (1.0 / body[a] + 1.0 / body[b])
+        assert math.isclose(combined, table[frozenset((a, b))], rel_tol=1e-12)
+
+
+def test_a_table_the_harmonic_rule_cannot_reproduce_is_refused_naming_the_engine():
+    from suctionbench.adapters.friction_rules import per_body_mu_for_harmonic_rule
+
+    # u_a + u_b = 2 c / mu: these three pair values need a negative 1/mu for one body
+    table = _table(a__b=10.0, a__c=10.0, b__c=0.1)
+    with pytest.raises(ValueError, match="Klamp't combines per-body friction"):
+        per_body_mu_for_harmonic_rule(["a", "b", "c"], set(), table, 0.707, engine="Klamp't")
