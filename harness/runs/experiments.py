@@ -222,14 +222,28 @@ def _friction(exp: Experiment, engines: list[str]) -> list:
 
 
 def _pinch(exp: Experiment, engines: list[str]) -> list:
-    if exp.rig == "hand":
-        return _hand_pinch(exp, engines)
-    from suctionbench.harness.trials.pinch import PinchTrial
-
+    """The pinch trials of either rig: the fixture (`harness.trials.pinch`, pads pressed with
+    the commanded squeeze) or the hand (`harness.trials.hand_pinch`: the tendon squeezes, the
+    reaction of suction goes on the fingers, as in the acquisition trials)."""
     o = exp.object
+    if exp.rig == "hand":
+        from suctionbench.harness.trials.hand_pinch import HandPinchTrial as trial_type
+
+        rig_fields = {}  # the prism is sized from the fingers
+    else:
+        from suctionbench.harness.trials.pinch import PinchTrial as trial_type
+
+        rig_fields = {
+            "side_length_m": o.side_length_m,
+            "mass_kg": o.mass_kg,
+            # Sec. V-B: "We assume that suction flow does not apply an adhesive contact
+            # force": the suction pulls the prism, its reaction is carried by the hand, not
+            # the pad.
+            "suction_reaction": "ground",
+        }
     states = _axis(exp.sweep.friction_states, exp.friction_state)
     return [
-        PinchTrial(
+        trial_type(
             engine=engine,
             vertex_angle_deg=float(alpha),
             condition=condition,
@@ -239,15 +253,11 @@ def _pinch(exp: Experiment, engines: list[str]) -> list:
             initial_squeeze_n=exp.timing.normal_force_n,
             actuator_limit_n=exp.timing.max_squeeze_n,
             ramp_rate_ns=exp.timing.ramp_rate_ns,
-            side_length_m=o.side_length_m,
             length_m=o.length_m,
-            mass_kg=o.mass_kg,
+            **rig_fields,
             **_suction_fields(exp),
             friction_under_suction=exp.friction_under_suction,
             timestep_s=exp.timing.timestep_s,
-            # Sec. V-B: "We assume that suction flow does not apply an adhesive contact force":
-            # the suction pulls the prism, its reaction is carried by the hand, not the pad.
-            suction_reaction="ground",
             seed=seed,
             solver=solver,
         )
@@ -280,42 +290,6 @@ def _contact_probe(exp: Experiment, engines: list[str]) -> list:
             _solvers(exp, engine),
             _axis(exp.sweep.surfaces, "plate"),
             _axis(exp.sweep.normal_force_n, exp.timing.normal_force_n),
-            exp.sweep.seeds,
-        )
-    ]
-
-
-def _hand_pinch(exp: Experiment, engines: list[str]) -> list:
-    """The pinch by the hand (`harness.trials.hand_pinch`): the tendon squeezes, the reaction of
-    suction goes on the fingers (as in the acquisition trials)."""
-    from suctionbench.harness.trials.hand_pinch import HandPinchTrial
-
-    o = exp.object
-    states = _axis(exp.sweep.friction_states, exp.friction_state)
-    return [
-        HandPinchTrial(
-            engine=engine,
-            vertex_angle_deg=float(alpha),
-            condition=condition,
-            friction_state=state,
-            material=o.material,
-            medium=exp.medium.name,
-            initial_squeeze_n=exp.timing.normal_force_n,
-            actuator_limit_n=exp.timing.max_squeeze_n,
-            ramp_rate_ns=exp.timing.ramp_rate_ns,
-            length_m=o.length_m,
-            **_suction_fields(exp),
-            friction_under_suction=exp.friction_under_suction,
-            timestep_s=exp.timing.timestep_s,
-            seed=seed,
-            solver=solver,
-        )
-        for engine in engines
-        for solver, condition, state, alpha, seed in itertools.product(
-            _solvers(exp, engine),
-            exp.conditions,
-            states,
-            exp.sweep.vertex_angle_deg,
             exp.sweep.seeds,
         )
     ]
