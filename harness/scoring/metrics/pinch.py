@@ -112,18 +112,13 @@ def squeeze_limit_rmse_n(
     return rmse, fraction
 
 
-def _pinch_metrics(df: pd.DataFrame, params: Mapping[str, Any]) -> Metrics:
-    """triangle_pinch (Sec. V-B, Figs. 13, 15) metrics of one engine.
-
-    The limit angles of the claims are those held at full squeeze (`limit_angle_deg`, as
-    `harness.scoring.claims.METRICS` defines them); ``initial_limit_angle_*_deg`` (extra) are the
-    largest angles that survived the initial ≈1 N squeeze (`initial_limit_angle_deg`).
-
-    The predictions use Table I's μ of ``params["material"]`` (default acrylic) under suction
-    and F_s = the trials' ``suction_force_n`` (else ``params["max_force_n"]``, else 1.2 N).
-    """
-    out: Metrics = {}
-    _put(out, "max_pinch_force_n", _peak(df, "max_squeeze_n"))
+def _limit_angles(
+    out: Metrics, df: pd.DataFrame, params: Mapping[str, Any]
+) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """Puts the limit angles of both pinch rigs into `out`: held at full squeeze
+    (`limit_angle_deg`), with and without suction, their difference, and the largest angles
+    that survived the initial squeeze (`initial_limit_angle_deg`). Returns the measured trials
+    (`pinch_dataset`) without and with suction."""
     data = pinch_dataset(df, params)
     no_suction = slice_rows(data, condition="no_suction")
     suction = slice_rows(data, condition="suction")
@@ -137,6 +132,22 @@ def _pinch_metrics(df: pd.DataFrame, params: Mapping[str, Any]) -> Metrics:
         _put(out, "initial_limit_angle_no_suction_deg", initial_limit_angle_deg(no_suction))
     if not suction.empty:
         _put(out, "initial_limit_angle_suction_deg", initial_limit_angle_deg(suction))
+    return no_suction, suction
+
+
+def _pinch_metrics(df: pd.DataFrame, params: Mapping[str, Any]) -> Metrics:
+    """triangle_pinch (Sec. V-B, Figs. 13, 15) metrics of one engine.
+
+    The limit angles of the claims are those held at full squeeze (`limit_angle_deg`, as
+    `harness.scoring.claims.METRICS` defines them); ``initial_limit_angle_*_deg`` (extra) are the
+    largest angles that survived the initial ≈1 N squeeze (`initial_limit_angle_deg`).
+
+    The predictions use Table I's μ of ``params["material"]`` (default acrylic) under suction
+    and F_s = the trials' ``suction_force_n`` (else ``params["max_force_n"]``, else 1.2 N).
+    """
+    out: Metrics = {}
+    _put(out, "max_pinch_force_n", _peak(df, "max_squeeze_n"))
+    no_suction, suction = _limit_angles(out, df, params)
     if not suction.empty:
         material = str(params.get("material", "acrylic"))
         f_s = float(params.get("max_force_n", Pump().max_force_n))
@@ -163,20 +174,10 @@ def _hand_pinch_metrics(df: pd.DataFrame, params: Mapping[str, Any]) -> Metrics:
     during the ramp (those of finite prediction).
     """
     out: Metrics = {}
-    data = pinch_dataset(df, params)
-    no_suction = slice_rows(data, condition="no_suction")
-    suction = slice_rows(data, condition="suction")
-    lim_0 = limit_angle_deg(no_suction) if not no_suction.empty else None
-    lim_s = limit_angle_deg(suction) if not suction.empty else None
-    _put(out, "limit_angle_no_suction_deg", lim_0)
-    _put(out, "limit_angle_suction_deg", lim_s)
-    if lim_0 is not None and lim_s is not None:
-        _put(out, "limit_angle_increase_deg", lim_s - lim_0)
+    no_suction, suction = _limit_angles(out, df, params)
     if not no_suction.empty:
         _put(out, "max_pinch_force_n", _peak(no_suction, "held_squeeze_n"))
-        _put(out, "initial_limit_angle_no_suction_deg", initial_limit_angle_deg(no_suction))
     if not suction.empty:
-        _put(out, "initial_limit_angle_suction_deg", initial_limit_angle_deg(suction))
         rows = suction[suction["outcome"] == "ejected"]
         measured = rows["ejection_squeeze_n"].to_numpy(dtype=float)
         predicted = rows["predicted_limit_n"].to_numpy(dtype=float)
