@@ -42,6 +42,7 @@ __all__ = ["CONDITIONS", "OUTCOMES", "SUCCESS", "AcquisitionTrial", "TrialResult
 
 CONDITIONS = ("no_hydro", "drag", "drag_suction")
 _CONTACT_SAMPLE_STEPS = 10
+_TIP_SPEED_STEPS = _CONTACT_SAMPLE_STEPS  # the fingertip speed's finite-difference interval
 _FINAL_WINDOW_S = 0.1
 
 
@@ -251,8 +252,8 @@ class _ContactSamples:
 
     Taken every 10 steps and at every step of the final 0.1 s: the object's state before the
     step is checked for a blow-up, then the tendon excursions (for the closing time), the
-    fingertip speed, and the links touching the object (those of the final window decide the
-    outcome).
+    fingertip speed (every 10 steps throughout, `_tip_speed`), and the links touching the
+    object (those of the final window decide the outcome).
     """
 
     def __init__(self, adapter, hooks: HarnessHooks, dt_s: float, final_from_step: int):
@@ -275,13 +276,8 @@ class _ContactSamples:
         if blew_up(adapter, state, self.start_m):
             return diverged_at(t)
         self.excursions.append((t, hooks.tendon.routing @ (q - hooks.q_open)))
-        tips = adapter.frame_poses()[0]
-        if self._last_tips is not None:
-            speed = float(np.sqrt(((tips - self._last_tips) ** 2).sum(axis=1).max()))
-            speed /= (step - self._last_tip_step) * self.dt_s
-            if speed > self.peak_tip_speed_ms:
-                self.peak_tip_speed_ms, self.peak_tip_time_s = speed, t
-        self._last_tips, self._last_tip_step = tips.copy(), step
+        if self._last_tips is None or step - self._last_tip_step >= _TIP_SPEED_STEPS:
+            self._tip_speed(step, t)
         contacts = _object_contacts(adapter.contacts())
         if contacts:
             self.ever_touched = self.ever_touched or any(_finger_of(c) for c in contacts)
@@ -293,6 +289,22 @@ class _ContactSamples:
                 elif link == "palm":
                     self.palm = True
         return None
+
+    def _tip_speed(self, step: int, t: float) -> None:
+        """The fastest fingertip's speed over the last `_TIP_SPEED_STEPS` steps.
+
+        Always over the same interval (10 ms at 1 ms steps), in the final window too, where
+        contacts are sampled every step: a one-step difference there measures a contact's
+        one-step pop (DART: a fingertip jumping 1.5 mm in one step of a held grasp reads
+        1.5 m/s), not the fingers' motion (docs/faithful_acquisition.md, sec. 1).
+        """
+        tips = self.adapter.frame_poses()[0]
+        if self._last_tips is not None:
+            speed = float(np.sqrt(((tips - self._last_tips) ** 2).sum(axis=1).max()))
+            speed /= (step - self._last_tip_step) * self.dt_s
+            if speed > self.peak_tip_speed_ms:
+                self.peak_tip_speed_ms, self.peak_tip_time_s = speed, t
+        self._last_tips, self._last_tip_step = tips.copy(), step
 
 
 def _recorded(hooks: HarnessHooks, recorder):

@@ -7,6 +7,10 @@ BLAS products of the harness (the tendon routing r . q, the drag's v . v and v R
 bits: another CPU whose OpenBLAS picks other kernels, or another engine release, may round
 differently, and these numbers are then re-recorded from the same commit on that machine.
 
+Since then one number was re-measured, not re-simulated: the fingertip speed is now a 10 ms
+difference in the final window too (`_ContactSamples._tip_speed`), which changes
+`klampt/suction_switch` alone.
+
 `inputs_sha256` digests every engine input of the first 1500 steps in order: each
 `set_joint_torques` vector, each `apply_force` (target, force, point, torque) and each
 `set_pair_friction` (`inputs_digest` in the test).
@@ -167,7 +171,9 @@ EXPECTED = {
         "final_angular_speed_rads": 1.1984219064369373e-05,
         "final_palm_gap_m": -3.71104128906001e-05,
         "closing_time_s": 1.26,
-        "peak_fingertip_speed_ms": 1.0635334090585207,
+        # re-measured over the fixed 10 ms interval (was 1.0635334090585207, a one-step
+        # difference in the final window); the trajectory is the one recorded at ae7faeb
+        "peak_fingertip_speed_ms": 1.0591520742225773,
         "palm_contact": True,
         "steps": 1500,
         "finger_contacts": (1, 1, 2, 2),

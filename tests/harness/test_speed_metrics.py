@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import math
+
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -26,3 +29,46 @@ def test_claimed_speed_is_the_empty_hands_and_the_grid_reports_p95_and_max():
     assert m["max_fingertip_speed_ms"] == pytest.approx(0.43)
     assert m["fingertip_speed_max_ms"] == pytest.approx(1.3)
     assert m["fingertip_speed_p95_ms"] == pytest.approx(1.21)
+
+
+class _ScriptedTips:
+    """An adapter whose four fingertips follow a script: x = 0.1 m/s t, plus a 1.5 mm jump of
+    one fingertip at one step of the final window (a contact's one-step pop)."""
+
+    def __init__(self, jump_step: int, jump_m: float = 0.0015, dt_s: float = 0.001):
+        self.now, self.jump_step, self.jump_m, self.dt_s = 0, jump_step, jump_m, dt_s
+
+    def diverged(self) -> bool:
+        return False
+
+    def frame_poses(self):
+        tips = np.zeros((4, 3))
+        tips[:, 0] = 0.1 * self.now * self.dt_s
+        if self.now >= self.jump_step:
+            tips[3, 1] = self.jump_m
+        return tips, None
+
+    def contacts(self):
+        return []
+
+
+def test_fingertip_speed_is_a_10_ms_difference_in_the_final_window_too():
+    from types import SimpleNamespace
+
+    from suctionbench.harness.model.scene import BodyState
+    from suctionbench.harness.trials.acquisition import _ContactSamples
+
+    adapter = _ScriptedTips(jump_step=1455)
+    hooks = SimpleNamespace(
+        tendon=SimpleNamespace(routing=np.eye(4)),
+        q_open=np.zeros(4),
+        scene=SimpleNamespace(body=lambda name: SimpleNamespace(position_m=(0.0, 0.0, 0.0))),
+    )
+    samples = _ContactSamples(adapter, hooks, dt_s=0.001, final_from_step=1400)
+    state = BodyState(np.zeros(3), np.array([1.0, 0, 0, 0]), np.zeros(3), np.zeros(3))
+    for step in list(range(0, 1400, 10)) + list(range(1400, 1500)):  # run_steps' sample steps
+        adapter.now = step
+        samples(step, step * 0.001, (state, np.zeros(4)), None)
+    # 1.5 mm within one 10 ms interval next to 1 mm of steady motion: |(1, 1.5)| mm / 10 ms.
+    assert samples.peak_tip_speed_ms == pytest.approx(math.hypot(0.1, 0.15), rel=1e-9)
+    assert samples.peak_tip_time_s == pytest.approx(1.46)
