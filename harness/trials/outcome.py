@@ -18,6 +18,9 @@ So, at the end of the hold (`classify`, checked in this order):
     two_finger_grasp  held and pulled in by exactly two opposing fingers, off the palm
                       (Fig. 11's red asterisks);
     pinch             held away from the palm: not pulled in, so not a success;
+    unsettled         fingers of both sides touch it, but it is not at rest: a grasp that
+                      did not settle, not a success (Klamp't's contact-set flicker leaves 18 %
+                      of its 5 mm PVC grid trials chattering in the palm, docs/engine_findings.md);
     pushed_away       the fingers touched the object but it is not held;
     missed            no finger ever touched the object.
 
@@ -31,7 +34,9 @@ from functools import lru_cache
 
 import numpy as np
 
-OUTCOMES = ("power_grasp", "two_finger_grasp", "pinch", "pushed_away", "missed", "diverged")
+OUTCOMES = (
+    "power_grasp", "two_finger_grasp", "pinch", "unsettled", "pushed_away", "missed", "diverged"
+)
 SUCCESS = frozenset({"power_grasp", "two_finger_grasp"})
 
 PULLED_IN_GAP_M = 0.005
@@ -126,7 +131,9 @@ def classify(
         return "diverged"
     sides = {finger.split("_")[0] for finger in touching}
     at_rest = speed_ms < REST_SPEED_MS and angular_speed_rads < REST_ANGULAR_SPEED_RADS
-    if at_rest and len(sides) == 2:
+    if len(sides) == 2:
+        if not at_rest:
+            return "unsettled"
         if not (palm or palm_gap <= PULLED_IN_GAP_M):
             return "pinch"
         if len(touching) >= 3 or palm:

@@ -198,7 +198,7 @@ EXPECTATIONS: dict[str, EngineExpectations] = {
                 "bodies with these values have no positive per-body solution",
             ),
             "test_centred_tube_is_grasped_and_one_30cm_away_is_missed": _xfail(
-                "pushed_away: in the palm, held by all four fingers, at 0.128 m/s",
+                "unsettled: in the palm, held by all four fingers, at 0.128 m/s",
                 "contact-set flicker kicks a held tube to 0.2 m/s in 1.2 % of the hold's steps, "
                 "and the last step is one (the tube at y 0 is grasped)",
             ),

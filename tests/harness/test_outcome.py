@@ -36,8 +36,11 @@ def test_pulled_into_the_palm_by_fingers_of_both_sides_is_a_power_grasp():
 
 def test_a_held_object_must_be_at_rest_in_position_and_orientation():
     assert classify(False, 0.049, 0.9, TIPS, True, 0.0, True) == "power_grasp"
-    assert classify(False, 0.051, 0.0, TIPS, True, 0.0, True) == "pushed_away"
-    assert classify(False, 0.0, 1.1, TIPS, True, 0.0, True) == "pushed_away"
+    # held by both sides but moving: a grasp that did not settle, named so, not a success
+    assert classify(False, 0.051, 0.0, TIPS, True, 0.0, True) == "unsettled"
+    assert classify(False, 0.0, 1.1, TIPS, True, 0.0, True) == "unsettled"
+    assert classify(False, 0.051, 0.0, TIPS, False, 0.02, True) == "unsettled"
+    assert "unsettled" not in SUCCESS
     one_side = {f: TIPS[f] for f in ("left_rear", "left_front")}
     assert classify(False, 0.0, 0.0, one_side, True, 0.0, True) == "pushed_away"
     assert classify(False, 0.0, 0.0, {}, False, 0.05, False) == "missed"

@@ -39,6 +39,7 @@ _OUTCOME_COLORS = (
     ("power_grasp", "#1f5fbf"),
     ("two_finger_grasp", "#d62728"),
     ("pinch", "#ff9f1c"),
+    ("unsettled", "#8c6d31"),
     ("pushed_away", "#bdbdbd"),
     ("missed", "#f2f2f2"),
     ("diverged", "#000000"),
