@@ -157,8 +157,8 @@ def _fig07(run: RunData, report: CheckReport) -> tuple[Figure, str]:
         f"{e} {_fmt(metrics.get(e, {}).get('suction_gain_pct'), 3)} %" for e in engines
     )
     fig.suptitle(
-        "Fig. 7: PVC tube grid outcomes (blue power, red two-finger, orange pinch, grey "
-        f"pushed, white missed), 12° and 30° rays\nsuction gain: paper +34 % "
+        "Fig. 7: PVC tube grid outcomes (blue power, red two-finger, orange pinch, brown "
+        "unsettled, grey pushed, white missed), 12° and 30° rays\nsuction gain: paper +34 % "
         f"(Sec. IV-A); {gains}",
         fontsize=9,
     )
