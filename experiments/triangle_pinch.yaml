@@ -21,7 +21,9 @@ timing: {timestep_s: 0.001, normal_force_n: 1.0, ramp_rate_ns: 2.0, max_squeeze_
 solver:
   dart: {lcp_solver: nsgs}
 sweep:
-  vertex_angle_deg: [4, 8, 10, 12, 14, 16, 18, 20, 25, 30, 40, 50, 60, 70, 80]
+  # 1 deg steps around both eq. 7 limits (atan 0.20 = 11.3, atan 0.34 = 18.8 deg), as fine as
+  # the limit-angle claims' 1 deg tolerance, so that the sweep does not decide them
+  vertex_angle_deg: [4, 8, 10, 11, 12, 13, 14, 16, 17, 18, 19, 20, 25, 30, 40, 50, 60, 70, 80]
   friction_states: [static, dynamic]
 claims:
   - triangle_pinch.limit_angle_no_suction_deg
