@@ -110,17 +110,16 @@ def acquisition_slices(exp: Experiment, engines: list[str]) -> list:
     `dataclasses.replace(template, x_m=..., y_m=..., seed=...)`."""
     from dataclasses import replace
 
-    from suctionbench.harness.physics import Orifice
     from suctionbench.harness.trials.acquisition import AcquisitionTrial
 
     obj = _object_params(exp)
     masses = _axis(exp.sweep.mass_kg, obj.mass_kg)
     scales = _axis(exp.sweep.pump_scale, 1.0)
     tilts = _axis(exp.sweep.tilt_deg, 0.0)
-    orifice = Orifice.from_area(exp.orifice.area_mm2 * 1e-6, exp.orifice.pad_width_m)
+    suction = _suction_fields(exp)
     hand_args = dict(exp.hand.args)
     hand_args.setdefault("pad_width_m", exp.orifice.pad_width_m)
-    hand_args.setdefault("orifice_diameter_m", round(orifice.diameter_m, 9))
+    hand_args.setdefault("orifice_diameter_m", round(suction["orifice_diameter_m"], 9))
     hand_args_items = tuple(sorted((k, str(v)) for k, v in hand_args.items()))
     mechanics = tuple(
         sorted((k, tuple(v) if isinstance(v, list) else v) for k, v in exp.hand.mechanics.items())
@@ -140,13 +139,9 @@ def acquisition_slices(exp: Experiment, engines: list[str]) -> list:
                     x_m=0.0,
                     y_m=0.0,
                     tilt_deg=tilt,
-                    max_flow_m3s=exp.pump.max_flow_lpm * 1e-3 / 60.0,
-                    max_force_n=exp.pump.max_force_n,
                     pump_scale=scale,
-                    orifice_diameter_m=orifice.diameter_m,
-                    pad_width_m=orifice.pad_width_m,
                     medium=exp.medium.name,
-                    density_kgm3=exp.medium.density_kgm3,
+                    **suction,
                     drag_coefficient=exp.medium.drag_coefficient,
                     finger_hydrodynamics=exp.finger_hydrodynamics,
                     friction_state=exp.friction_state,
