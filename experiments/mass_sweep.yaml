@@ -40,7 +40,6 @@ claims:
   - mass_sweep.min_suction_gain_pct_below_1kg
   - mass_sweep.area_ratio_50g_to_100g
   - mass_sweep.suction_gain_plateau_50g_to_100g
-  - mass_sweep.drag_to_inertia_ratio_at_100g
   - mass_sweep.ray_12deg_suction_change_at_10kg
   - mass_sweep.ray_30deg_suction_change_at_10kg
 tags: [paper, acquisition]

@@ -99,6 +99,42 @@ def share_parts(sources: list[tuple[Path, str]], target: Path, target_hash: str)
     return linked
 
 
+def run_controls_of(
+    experiment: Experiment,
+    experiment_dir: Path,
+    shared: list[tuple[Path, str]],
+    ci_only: bool = False,
+    **run_args,
+) -> list[str]:
+    """Runs the run controls (`harness.scoring.controls`) that the experiment's claims name.
+
+    Each is a single-experiment run in ``<experiment_dir>/controls/<name>/`` that first links
+    the finished trials of ``shared`` (the experiment's own and earlier ones), so only the
+    trials the control changes are simulated.
+
+    Returns:
+        The names of the controls run.
+    """
+    from suctionbench.harness.scoring.claims import load_published
+    from suctionbench.harness.scoring.controls import (
+        control_experiment,
+        control_run_dir,
+        run_controls,
+    )
+
+    ran = []
+    for name in run_controls(load_published(), experiment.name, ci_only=ci_only):
+        control = control_experiment(experiment, name)
+        if control is None:
+            continue
+        where = control_run_dir(experiment_dir, name)
+        print(f"[{experiment.name}] control {name}", file=sys.stderr)
+        share_parts(shared, where, control.content_hash())
+        run_experiment(control, where, **run_args)
+        ran.append(name)
+    return ran
+
+
 def with_contact(experiment: Experiment, contact: str | None) -> Experiment:
     """The experiment under the contact profile `contact` (None: unchanged)."""
     if contact is None:
@@ -123,6 +159,7 @@ def reproduce(
     out_dir.mkdir(parents=True, exist_ok=True)
     start = time.perf_counter()
     experiments = {}
+    controls: dict[str, list[str]] = {}
     acquisitions: list[tuple[Path, str]] = []
     for name in PAPER_EXPERIMENTS:
         experiment = load_experiment(EXPERIMENTS_DIR / f"{name}.yaml", profile)
@@ -141,12 +178,26 @@ def reproduce(
             profile=profile,
         )
         experiments[name] = name
+        ran = run_controls_of(
+            experiment,
+            out_dir / name,
+            [*acquisitions, (out_dir / name, experiment.content_hash())],
+            ci_only=profile == "ci",
+            engines=engines,
+            workers=workers,
+            executor=executor,
+            scheduler=scheduler,
+            profile=profile,
+        )
+        if ran:
+            controls[name] = ran
     index = {
         "schema_version": SCHEMA_VERSION,
         "kind": "reproduce",
         "profile": profile,
         "engines": list(engines),
         "experiments": experiments,
+        "controls": controls,
     }
     (out_dir / "run.json").write_text(json.dumps(index, indent=2) + "\n")
     from suctionbench.harness.scoring.check import DEFAULT_BASELINES_DIR, run_check

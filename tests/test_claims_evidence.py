@@ -50,6 +50,8 @@ def _paper_claim(**overrides: object) -> Claim:
         "other_metric": "area_drag_m2",
         "unit": "m^2",
         "evidence": "paper_result",
+        "control": "suction_off",
+        "control_reason": "Suction off gives equal areas, which the strict ordering fails.",
         "required": True,
         "ci": True,
         "calibrated": False,
@@ -93,6 +95,21 @@ def test_readbacks_are_not_paper_results(published: PublishedResults) -> None:
                 "max_object_reynolds",
             ):
                 assert claim.evidence == "paper_result", claim.id
+    # The hand pinch's no-suction limit is atan of the mu the harness sets, and its maximum
+    # squeeze is bounded by the motor cap sized on 5.5 N: neither is a finding.
+    assert published.by_id("triangle_pinch_hand.limit_angle_no_suction_deg").evidence == (
+        "engine_fidelity"
+    )
+    assert published.by_id("triangle_pinch_hand.max_pinch_force_n").evidence == "model_input"
+
+
+def test_every_paper_result_names_a_control_it_must_fail_under(published) -> None:
+    for claim in published.of_evidence("paper_result"):
+        assert claim.control is not None and claim.control_reason, claim.id
+    with pytest.raises(ValidationError, match="needs a control"):
+        _paper_claim(control=None)
+    with pytest.raises(ValidationError, match="control is for a paper_result only"):
+        _paper_claim(evidence="model_input")
 
 
 def test_engine_fidelity_tolerances_state_their_engine_physics(
@@ -228,7 +245,9 @@ def test_a_paper_result_with_ge_semantics_for_enlarges_is_rejected() -> None:
         ).bound
         == 10.0
     )  # a positive bound already excludes no change
-    assert _paper_claim(op=">=", evidence="engine_fidelity", tolerance_reason="solver").op == ">="
+    fidelity = {"evidence": "engine_fidelity", "tolerance_reason": "solver"}
+    fidelity |= {"control": None, "control_reason": None}
+    assert _paper_claim(op=">=", **fidelity).op == ">="
     assert _paper_claim(op=">=", quote="Two rays were chosen.").op == ">="  # no such word
 
 

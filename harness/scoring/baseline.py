@@ -43,7 +43,9 @@ __all__ = [
     "accept_command",
     "baseline_path",
     "compare_baseline",
+    "compare_rows",
     "compare_verdicts",
+    "machine_description",
     "expected_failure_rows",
     "load_baseline",
     "version_mismatches",
@@ -218,24 +220,112 @@ def write_baseline(
         for engine, version in per_engine.items():
             engines.setdefault(engine, version)
     verdicts: dict[str, dict[str, str]] = {}
+    discriminating: dict[str, dict[str, bool]] = {}
     for row in report.claim_rows():
         verdicts.setdefault(row.claim, {})[row.engine] = row.verdict
+        if row.discriminating is not None:
+            discriminating.setdefault(row.claim, {})[row.engine] = row.discriminating
+    flags = _claim_flags(report, published)
+    changes = _flag_changes(out_path, flags, verdicts, given)
     body = {
         "schema_version": BASELINE_SCHEMA_VERSION,
         "profile": run.profile,
-        "source_run": str(run.path),
+        "source_run": _describe_run(run.path),
+        "machine": machine_description(),
         "tolerance_rel": tolerance_rel,
         "tolerance_abs": tolerance_abs,
         "engine_versions": engines,
         "experiment_engine_versions": versions,
         "claims_scored": "ci" if ci_only else "all",
         "verdicts": verdicts,
+        "claims": flags,
+        "discriminating": discriminating,
+        "flag_changes": changes,
         "expected_failures": failures,
         "metrics": metrics,
     }
     out_path.parent.mkdir(parents=True, exist_ok=True)
     out_path.write_text(json.dumps(body, indent=1, sort_keys=False, allow_nan=False) + "\n")
     return out_path
+
+
+def machine_description() -> str:
+    """The CPU model and core count of this machine, e.g. ``AMD EPYC, nproc 2``."""
+    import os
+    import platform
+
+    model = ""
+    try:
+        for line in Path("/proc/cpuinfo").read_text(encoding="utf-8").splitlines():
+            if line.startswith("model name"):
+                model = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return f"{model or platform.processor() or platform.machine()}, nproc {os.cpu_count()}"
+
+
+def _describe_run(path: Path) -> str:
+    """A run directory as a baseline names it: relative to the working directory when it is
+    below it, else its own name (never a machine's absolute path)."""
+    try:
+        return str(path.resolve().relative_to(Path.cwd().resolve()))
+    except ValueError:
+        return path.name
+
+
+_FLAGS = ("required", "ci", "evidence")
+
+
+def _claim_flags(report: CheckReport, published: PublishedResults) -> dict[str, dict[str, Any]]:
+    """Claim -> its ``required``, ``ci`` and ``evidence`` as scored, for the claims the report
+    has rows of."""
+    scored = {r.claim for r in report.claim_rows()}
+    return {
+        c.id: {flag: getattr(c, flag) for flag in _FLAGS}
+        for c in published.claims
+        if c.id in scored
+    }
+
+
+def _flag_changes(
+    path: Path,
+    flags: Mapping[str, Mapping[str, Any]],
+    verdicts: Mapping[str, Mapping[str, str]],
+    given: Mapping[str, str],
+) -> list[dict[str, Any]]:
+    """What differs from the baseline being replaced in which claims are scored and their
+    flags, each with its reason; a change without a reason is refused."""
+    try:
+        previous = json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return []
+    if not isinstance(previous, dict):
+        return []
+    old_flags = previous.get("claims") or {}
+    old_verdicts = previous.get("verdicts") or {}
+    changes: list[dict[str, Any]] = []
+    missing: list[str] = []
+    for claim in sorted(set(old_verdicts) | set(old_flags)):
+        was = old_flags.get(claim)
+        now = flags.get(claim)
+        if claim not in verdicts:
+            change = {"claim": claim, "was": was or "scored", "now": "not scored"}
+        elif was is not None and now is not None and dict(was) != dict(now):
+            change = {"claim": claim, "was": dict(was), "now": dict(now)}
+        else:
+            continue
+        reason = (given.get(claim) or "").strip()
+        if not reason:
+            missing.append(f"{claim} ({change['was']} -> {change['now']})")
+            continue
+        changes.append({**change, "reason": " ".join(reason.split())})
+    if missing:
+        raise MissingReasonError(
+            f"{len(missing)} claim(s) no longer scored or with other flags than the baseline "
+            f"need a one-line reason (--reason CLAIM=TEXT): " + "; ".join(missing)
+        )
+    return changes
 
 
 def load_baseline(path: str | Path) -> dict[str, Any]:
@@ -393,6 +483,92 @@ def compare_verdicts(
             )
         )
     return rows
+
+
+def compare_rows(
+    baseline: Mapping[str, Any],
+    report: CheckReport,
+    published: PublishedResults,
+    source: str | Path = "baseline",
+    skip: Mapping[tuple[str, str], Any] | None = None,
+) -> list[CheckRow]:
+    """Rows for what the accepted baseline scored that this run does not score the same way.
+
+    - ``baseline.missing.<claim>``: a claim × engine with an accepted verdict and no row in
+      this run (its ``ci`` flag switched off, the claim removed, the engine's rows gone);
+    - ``baseline.flags.<claim>``: the claim's ``required``, ``ci`` or ``evidence`` differ from
+      the accepted ones;
+    - ``baseline.control.<claim>``: a required claim that discriminated in the baseline (held,
+      and failed under its control) no longer does.
+
+    Each fails and is required, until the run is re-accepted with a reason. Experiments the run
+    lacks entirely, and ``skip`` pairs (another engine version), are left to the other rows.
+    """
+    source = str(source)
+    skip = skip or {}
+    command = accept_command(report.run.path)
+    rows_by_key = {(r.claim, r.engine): r for r in report.claim_rows()}
+    by_id = {c.id: c for c in published.claims}
+    present = {n for n, d in report.run.experiments.items() if d.table is not None}
+    out: list[CheckRow] = []
+
+    def row(kind: str, claim: str, engine: str, expected: str, note: str) -> CheckRow:
+        experiment = claim.split(".", 1)[0]
+        return _baseline_row(
+            experiment, "*", engine, None, None, None, "fail", source,
+            f"{note}; re-accept with a reason: `{command} --reason {claim}=WHY`",
+            claim=f"baseline.{kind}.{claim}", expected=expected,
+        )  # fmt: skip
+
+    for claim, per_engine in (baseline.get("verdicts") or {}).items():
+        experiment = claim.split(".", 1)[0]
+        if experiment not in present:
+            continue
+        for engine in per_engine or {}:
+            if (experiment, engine) in skip or (claim, engine) in rows_by_key:
+                continue
+            engines = report.run.experiments[experiment].engines
+            if engine not in engines:
+                continue  # the run did not ask for this engine
+            why = "no such claim any more" if claim not in by_id else "not scored in this run"
+            if claim in by_id and report.run.profile == "ci" and not by_id[claim].ci:
+                why = "its ci flag is off"
+            out.append(row("missing", claim, engine, "a row as in the baseline", why))
+    for claim, was in (baseline.get("claims") or {}).items():
+        now = by_id.get(claim)
+        if now is None or not any((claim, e) in rows_by_key for e in ("-", *_engines(report))):
+            continue
+        diff = {f: (was.get(f), getattr(now, f)) for f in _FLAGS if was.get(f) != getattr(now, f)}
+        if diff:
+            text = ", ".join(f"{f} {a} -> {b}" for f, (a, b) in diff.items())
+            out.append(row("flags", claim, "-", "flags as in the baseline", text))
+    for claim, per_engine in (baseline.get("discriminating") or {}).items():
+        for engine, then in (per_engine or {}).items():
+            current = rows_by_key.get((claim, engine))
+            if not then or current is None or not current.required:
+                continue
+            if (current.experiment, engine) in skip or current.verdict != "pass":
+                continue  # a changed verdict has its own row
+            if current.discriminating is not True:
+                what = (
+                    "holds under its control too"
+                    if current.discriminating is False
+                    else f"its control {current.control} was not scored"
+                )
+                out.append(
+                    row(
+                        "control",
+                        claim,
+                        engine,
+                        f"fails under {current.control}",
+                        f"discriminated in the baseline, {what} now",
+                    )
+                )
+    return out
+
+
+def _engines(report: CheckReport) -> set[str]:
+    return {r.engine for r in report.claim_rows()}
 
 
 def compare_baseline(

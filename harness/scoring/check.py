@@ -51,6 +51,7 @@ from suctionbench.harness.scoring.baseline import (
     accept_command,
     baseline_path,
     compare_baseline,
+    compare_rows,
     compare_verdicts,
     load_baseline,
     version_mismatches,
@@ -139,6 +140,7 @@ def check_run(
         return report
     mismatches = version_mismatches(baseline, report)
     report.rows += compare_verdicts(baseline, report, path, skip=mismatches)
+    report.rows += compare_rows(baseline, report, published, path, skip=mismatches)
     report.rows += compare_baseline(baseline, report, path, strict=ci_only)
     if mismatches and ci_only:
         changes = sorted({f"{e} {then} -> {now}" for (_, e), (then, now) in mismatches.items()})
@@ -160,7 +162,20 @@ def _num(value: float | None) -> str:
     return f"{value:.4g}"
 
 
-_HEADER = ("verdict", "claim", "engine", "simulated", "expected", "error", "flags", "note")
+_HEADER = (
+    "verdict", "claim", "engine", "simulated", "expected", "error", "resolution", "control",
+    "flags", "note",
+)  # fmt: skip
+
+
+def control_cell(r: CheckRow) -> str:
+    """The control column: ``name: fails`` (a discriminating pass), ``name: HOLDS`` (a pass that
+    is no evidence), ``name: not run``; "" for a claim without control."""
+    if not r.control:
+        return ""
+    if r.discriminating is None:
+        return f"{r.control}: {r.control_verdict.replace('_', ' ')}" if r.control_verdict else ""
+    return f"{r.control}: {'fails' if r.discriminating else 'HOLDS'}"
 
 
 def _cells(r: CheckRow) -> tuple[str, ...]:
@@ -169,11 +184,21 @@ def _cells(r: CheckRow) -> tuple[str, ...]:
     note = f"expected failure: {r.known}" if r.status == "xfail" else r.note
     if r.status == "xfail" and r.note:
         note += f" ({r.note})"
-    return (status, r.claim, r.engine, _num(r.simulated), r.expected, _num(r.error), flags, note)
+    return (
+        status, r.claim, r.engine, _num(r.simulated), r.expected, _num(r.error),
+        _num(r.resolution) if r.resolution is not None else "", control_cell(r), flags, note,
+    )  # fmt: skip
 
 
-def _summary(c: Mapping[str, int]) -> str:
-    text = f"{c['pass']} pass, {c['fail']} fail, {c['not_run']} not run"
+def _summary(c: Mapping[str, int], controls: bool = False) -> str:
+    if controls:
+        text = (
+            f"{c['discriminating']} held and discriminating, {c['non_discriminating']} held "
+            f"under their control too, {c['pass'] - c['discriminating'] - c['non_discriminating']}"
+            f" held with the control not scored, {c['fail']} fail, {c['not_run']} not run"
+        )
+    else:
+        text = f"{c['pass']} pass, {c['fail']} fail, {c['not_run']} not run"
     if c["xfail"]:
         text += f" ({c['xfail']} expected failures)"
     return text
@@ -230,7 +255,7 @@ def format_table(report: CheckReport, all_baseline_rows: bool = False) -> str:
         for evidence in EVIDENCE[1:]
         if report.claim_rows(evidence)
     )
-    out.append(f"paper results: {_summary(paper)}" + (f" | {rest}" if rest else ""))
+    out.append(f"paper results: {_summary(paper, controls=True)}" + (f" | {rest}" if rest else ""))
     c = report.counts()
     out.append(
         f"{len(report.rows)} rows: {c['pass']} pass, {c['fail']} fail, {c['not_run']} not run, "

@@ -77,6 +77,7 @@ __all__ = [
     "Paper",
     "PublishedResults",
     "Verdict",
+    "asserts_effect",
     "evaluate_claim",
     "load_published",
 ]
@@ -97,6 +98,7 @@ Direction = Literal[
 ]
 VerdictName = Literal["pass", "fail", "not_run"]
 Evidence = Literal["paper_result", "model_input", "engine_fidelity"]
+ControlName = Literal["suction_off", "suction_x10", "drag_off", "tilt_off", "mass_reversed"]
 
 EVIDENCE: tuple[str, ...] = ("paper_result", "model_input", "engine_fidelity")
 """The kinds of evidence, in the order the report and ``check`` show their tables."""
@@ -174,6 +176,11 @@ class Claim(BaseModel):
             compares non-strictly (the word is said of something else).
         ci_decided_by: For a ``ci: false`` claim, the ``ci`` claims that decide its effect at
             the CI profile; the note then gives the argument (`RESOLUTION_MARK`).
+        control: For a ``paper_result``: the one change to the model under which the claim
+            must not hold (`harness.scoring.controls`). A pass counts as evidence only when
+            the claim fails under its control.
+        control_reason: Why the claim must fail under that control: the physics the control
+            removes or exaggerates, and so what in the simulation could make the claim fail.
     """
 
     model_config = ConfigDict(extra="forbid", strict=True, frozen=True)
@@ -202,6 +209,8 @@ class Claim(BaseModel):
     note: NonEmptyStr | None = None
     non_strict_reason: NonEmptyStr | None = None
     ci_decided_by: Annotated[list[ClaimId], Field(min_length=1)] | None = None
+    control: ControlName | None = None
+    control_reason: NonEmptyStr | None = None
 
     @model_validator(mode="after")
     def _check_consistency(self) -> Claim:
@@ -241,6 +250,15 @@ class Claim(BaseModel):
                 "tolerance or bound comes from"
             )
         self._check_strict()
+        if self.evidence == "paper_result" and (self.control is None or not self.control_reason):
+            raise ValueError(
+                "a paper_result needs a control (the model change under which it must fail) "
+                "and a control_reason"
+            )
+        if self.evidence != "paper_result" and self.control is not None:
+            raise ValueError("control is for a paper_result only")
+        if self.control_reason is not None and self.control is None:
+            raise ValueError("control_reason needs a control")
         if self.ci_decided_by is not None:
             if self.ci:
                 raise ValueError("ci_decided_by is for a claim that CI does not score (ci: false)")
@@ -379,7 +397,7 @@ def load_published(path: str | os.PathLike[str] | None = None) -> PublishedResul
     - mass_sweep: area_no_suction_m2_vs_mass, area_suction_m2_vs_mass,
       suction_gain_pct_vs_mass, suction_gain_pct_at_10kg, suction_gain_pct_at_1kg,
       max_suction_gain_pct_above_2kg, min_suction_gain_pct_below_1kg, area_ratio_50g_to_100g,
-      suction_gain_pct_diff_50g_to_100g, max_drag_to_inertia_ratio_at_100g,
+      suction_gain_pct_diff_50g_to_100g,
       ray_reach_drag_12deg_at_10kg_m, ray_reach_drag_suction_12deg_at_10kg_m,
       ray_reach_drag_30deg_at_10kg_m, ray_reach_drag_suction_30deg_at_10kg_m,
       ray_reach_suction_change_12deg_at_10kg_m, ray_reach_suction_change_30deg_at_10kg_m.
@@ -437,6 +455,7 @@ class Verdict:
         tolerance: The claim's tolerance, or None.
         calibrated: Whether the claim was a calibration target (not validation).
         required: Whether its failure makes ``check`` fail.
+        resolution: The resolution the verdict was decided at (`evaluate_claim`), or None.
     """
 
     claim_id: str
@@ -447,6 +466,7 @@ class Verdict:
     tolerance: float | None
     calibrated: bool
     required: bool
+    resolution: float | None = None
 
 
 def _slack(*references: float) -> float:
@@ -460,34 +480,73 @@ def _as_float(x: object, what: str) -> float:
     return float(x)  # type: ignore[arg-type]
 
 
-def _margin(claim: Claim, s: float, other: float | None) -> tuple[float, bool, float | None]:
-    """Returns (signed margin, strict, published reference) for a non-value claim."""
+_AT_RESOLUTION = 1.0 + 1e-9
+"""A change of exactly one resolution step, up to rounding, is no change."""
+
+
+def asserts_effect(claim: Claim) -> bool | None:
+    """Whether a claim says that something changes (True), that nothing does (False), or
+    neither (None: a value or range away from zero).
+
+    A change is asserted by a strict ordering or trend (``>``, ``positive``, ``increasing``
+    ...) and by a lower bound (``>= 10`` % gain). No change is asserted by a value of 0 ± tol,
+    an upper bound (``<= 2 mm``) and a non-strict trend (``non_increasing``). This decides
+    how a measured resolution enters the verdict (`evaluate_claim`).
+    """
+    if claim.kind == "ordering":
+        return True if claim.op in _STRICT_OPS else None
+    if claim.kind == "trend":
+        return claim.direction in _STRICT_DIRECTIONS
+    if claim.kind == "threshold":
+        return claim.op in (">", ">=")
+    if claim.kind == "value":
+        return False if claim.value == 0.0 else None
+    return None
+
+
+def _margin(
+    claim: Claim, s: float, other: float | None, resolution: float = 0.0
+) -> tuple[float, bool, float | None]:
+    """Returns (signed margin, strict, published reference) for a non-value claim.
+
+    ``resolution`` (>= 0) is what the sampling resolves: a claimed change must exceed it (the
+    margin shrinks by it), and a claimed absence of change allows it (the band widens to it).
+    """
     tol = claim.tolerance or 0.0
+    effect = asserts_effect(claim) if resolution > 0.0 else None
     if claim.kind == "threshold":
         assert claim.op is not None and claim.bound is not None
         if claim.op in ("<=", "<"):
-            margin = claim.bound + tol - s
+            band = claim.bound + tol
+            if resolution > 0.0:
+                band = max(band, resolution)
+            margin = band - s
         else:
             margin = s - (claim.bound - tol)
+        if effect:
+            margin -= resolution * _AT_RESOLUTION
         return margin, claim.op in _STRICT_OPS, claim.bound
     if claim.kind == "ordering":
         assert claim.op is not None and other is not None
         diff = s - other if claim.op in (">=", ">") else other - s
-        return diff + tol, claim.op in _STRICT_OPS, other
+        margin = diff + tol
+        if effect:
+            margin -= resolution * _AT_RESOLUTION
+        return margin, claim.op in _STRICT_OPS, other
     if claim.kind == "range":
         assert claim.low is not None and claim.high is not None
         return min(s - (claim.low - tol), claim.high + tol - s), False, None
     direction = claim.direction
     if direction in ("positive", "increasing"):
-        margin = s - tol
+        margin = s - tol - (resolution * _AT_RESOLUTION if effect else 0.0)
     elif direction in ("negative", "decreasing"):
-        margin = -s - tol
+        margin = -s - tol - (resolution * _AT_RESOLUTION if effect else 0.0)
     elif direction == "non_increasing":
-        margin = tol - s
+        margin = max(tol, resolution) - s
     elif direction == "non_decreasing":
-        margin = s + tol
+        margin = s + max(tol, resolution)
     else:  # zero
-        margin = tol - abs(s)
+        margin = max(tol, resolution) - abs(s)
     return margin, direction in _STRICT_DIRECTIONS, None
 
 
@@ -495,6 +554,7 @@ def evaluate_claim(
     claim: Claim,
     simulated: float | None,
     metrics: Mapping[str, float | None] | None = None,
+    resolution: float | None = None,
 ) -> Verdict:
     """Scores one simulated number against one claim. This function is pure.
 
@@ -504,6 +564,12 @@ def evaluate_claim(
             reduced as the module docstring says), or None if it was not computed.
         metrics: Metric name -> simulated value, used to look up an ``ordering`` claim's
             ``other_metric``. Other kinds ignore it.
+        resolution: What the sampling resolves of the compared quantity, in the metric's
+            unit (one mirrored cell pair of a region, one bisection step of a ray, the gain
+            of one cell pair), or None. A claimed change (`asserts_effect` True) must exceed
+            it; a claimed absence of change (False) holds within it: the tolerance becomes
+            ``max(tolerance, resolution)``; other claims ignore it. An infinite resolution
+            (a gain over an empty region) fails every claimed change.
 
     Returns:
         The verdict. A missing value (``simulated`` is None, or an ordering claim's other
@@ -526,8 +592,10 @@ def evaluate_claim(
             tolerance=claim.tolerance,
             calibrated=claim.calibrated,
             required=claim.required,
+            resolution=resolution,
         )
 
+    res = 0.0 if resolution is None or math.isnan(resolution) else max(0.0, resolution)
     reference: float | None = claim.value if claim.kind == "value" else claim.bound
     if simulated is None:
         return verdict("not_run", reference, None, None)
@@ -544,10 +612,13 @@ def evaluate_claim(
     if claim.kind == "value":
         assert claim.value is not None and claim.tolerance is not None
         error = s - claim.value
-        ok = math.isfinite(s) and abs(error) <= claim.tolerance + _slack(claim.value, s)
+        band = claim.tolerance
+        if res > 0.0 and asserts_effect(claim) is False:
+            band = max(band, res)
+        ok = math.isfinite(s) and abs(error) <= band + _slack(claim.value, s)
         return verdict("pass" if ok else "fail", claim.value, s, error)
 
-    margin, strict, published = _margin(claim, s, other)
+    margin, strict, published = _margin(claim, s, other, res)
     finite = math.isfinite(s) and (other is None or math.isfinite(other))
     if not finite or math.isnan(margin):
         return verdict("fail", published, s, margin)

@@ -23,6 +23,7 @@ from suctionbench.harness.scoring.claims import (
     evaluate_claim,
 )
 from suctionbench.harness.scoring.metrics import (
+    RESOLUTION_KEY,
     claim_conditions,
     experiment_metrics,
     metric_key,
@@ -65,6 +66,12 @@ class CheckRow:
             ``baseline``).
         known: The reason the accepted baseline gives when it records this very verdict as an
             expected failure; "" otherwise. A known failure does not fail ``check``.
+        resolution: What the sampling resolves of the compared quantity (a claimed change
+            must exceed it, a claimed absence of change holds within it), or None.
+        control: The claim's control (`harness.scoring.controls`), "" for none.
+        control_verdict: The claim's verdict under its control: ``pass``, ``fail``,
+            ``not_run``; "" when it has no control or the control was not scored.
+        control_simulated: The metric's value under the control, or None.
     """
 
     claim: str
@@ -83,6 +90,18 @@ class CheckRow:
     note: str = ""
     evidence: str = ""
     known: str = ""
+    resolution: float | None = None
+    control: str = ""
+    control_verdict: str = ""
+    control_simulated: float | None = None
+
+    @property
+    def discriminating(self) -> bool | None:
+        """A pass that fails under its control (True), a pass that holds under it too (False);
+        None when it did not pass or its control was not scored."""
+        if self.verdict != "pass" or self.control_verdict in ("", "not_run"):
+            return None
+        return self.control_verdict == "fail"
 
     @property
     def status(self) -> str:
@@ -97,7 +116,15 @@ class CheckRow:
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready dict; non-finite numbers become None (the note says so)."""
         out = asdict(self)
-        for key in ("published", "simulated", "error", "tolerance"):
+        out["discriminating"] = self.discriminating
+        for key in (
+            "published",
+            "simulated",
+            "error",
+            "tolerance",
+            "resolution",
+            "control_simulated",
+        ):
             value = out[key]
             if isinstance(value, float) and not math.isfinite(value):
                 out[key] = None
@@ -141,14 +168,18 @@ class CheckReport:
 
         Returns:
             ``pass``, ``fail``, ``not_run``; ``xfail`` (failed or not-run rows the baseline
-            expects, counted in ``fail`` / ``not_run`` as well) and ``required_fail`` (rows
-            that make ``check`` fail).
+            expects, counted in ``fail`` / ``not_run`` as well), ``required_fail`` (rows
+            that make ``check`` fail), and of the passes, ``discriminating`` (failed under
+            their control) and ``non_discriminating`` (held under it too).
         """
         out = {"pass": 0, "fail": 0, "not_run": 0, "xfail": 0, "required_fail": 0}
+        out.update(discriminating=0, non_discriminating=0)
         for r in self.rows:
             if evidence is not None and r.evidence != evidence:
                 continue
             out[r.verdict] += 1
+            if r.discriminating is not None:
+                out["discriminating" if r.discriminating else "non_discriminating"] += 1
             out["xfail"] += int(r.status == "xfail")
             out["required_fail"] += int(r.blocks)
         return out
@@ -224,7 +255,15 @@ def score_claim(claim: Claim, engine: str, metrics: Mapping[str, Any] | None) ->
         if other is None and simulated is not None:
             cut = truncation.note(claim.experiment, claim.other_metric, metrics)
             note = f"{claim.other_metric}: {cut or other_note}"
-    verdict = evaluate_claim(claim, simulated, others)
+    resolution = None
+    if metrics is not None:
+        known = metrics.get(RESOLUTION_KEY, {})
+        candidates = [known.get(key)]
+        if claim.kind == "ordering" and claim.other_metric is not None:
+            candidates.append(known.get(metric_key(claim.other_metric, claim.condition)))
+        values = [float(v) for v in candidates if v is not None]
+        resolution = max(values) if values else None
+    verdict = evaluate_claim(claim, simulated, others, resolution)
     if verdict.verdict != "not_run" and note.startswith("metric not"):
         note = ""
     return CheckRow(
@@ -243,6 +282,8 @@ def score_claim(claim: Claim, engine: str, metrics: Mapping[str, Any] | None) ->
         expected=_expected(claim),
         note=note,
         evidence=claim.evidence,
+        resolution=resolution,
+        control=claim.control or "",
     )
 
 
@@ -267,6 +308,53 @@ def _with_note(row: CheckRow, note: str) -> CheckRow:
     return CheckRow(**{**asdict(row), "note": note})
 
 
+def _control_metrics(
+    data: ExperimentData, name: str, published: PublishedResults
+) -> tuple[dict[str, dict[str, Any]] | None, str]:
+    """The experiment's metrics under control ``name`` (`harness.scoring.controls`), or None
+    and why not."""
+    from suctionbench.harness.scoring.controls import (
+        CONTROLS,
+        control_run_dir,
+        derived_table,
+    )
+    from suctionbench.harness.scoring.run_data import RunDirError, load_run
+
+    if data.table is None:
+        return None, "not run"
+    if CONTROLS[name].runs:
+        where = control_run_dir(data.path, name)
+        try:
+            control = load_run(where).experiments.get(data.name)
+        except RunDirError:
+            return None, f"control {name} not run ({where})"
+        if control is None or control.table is None:
+            return None, f"control {name} not run ({where})"
+        metrics, error = _experiment_metrics(control, published)
+        return (None, error) if error else (metrics, "")
+    table = derived_table(name, data.table)
+    if table is None:
+        return None, f"control {name} changes nothing in this experiment"
+    derived = ExperimentData(data.name, data.path, data.info, table, data.params, data.engines)
+    metrics, error = _experiment_metrics(derived, published)
+    return (None, error) if error else (metrics, "")
+
+
+def _with_control(
+    row: CheckRow, claim: Claim, metrics: dict[str, dict[str, Any]] | None, why: str
+) -> CheckRow:
+    if metrics is None:
+        control = CheckRow(**{**asdict(row), "verdict": "not_run", "simulated": None})
+        note = why
+    else:
+        control = score_claim(claim, row.engine, metrics.get(row.engine))
+        note = ""
+    fields = {"control_verdict": control.verdict, "control_simulated": control.simulated}
+    if note and row.verdict == "pass":
+        fields["note"] = f"{row.note}; {note}" if row.note else note
+    return CheckRow(**{**asdict(row), **fields})
+
+
 def score_run(run: RunData, published: PublishedResults, ci_only: bool = False) -> CheckReport:
     """Scores every claim of a loaded run's experiments for every engine; no baseline.
 
@@ -286,13 +374,18 @@ def score_run(run: RunData, published: PublishedResults, ci_only: bool = False) 
         if error:
             report.errors[name] = error
         claims = published.for_experiment(name) if name in EXPERIMENTS else []
+        controls: dict[str, tuple[dict[str, dict[str, Any]] | None, str]] = {}
         for claim in claims:
             if ci_only and not claim.ci:
                 continue
+            if claim.control and claim.control not in controls and not error:
+                controls[claim.control] = _control_metrics(data, claim.control, published)
             for engine in data.engines or ["-"]:
                 if data.table is None or error:
                     row = _with_note(score_claim(claim, engine, None), error or "not run")
                 else:
                     row = score_claim(claim, engine, metrics.get(engine))
+                    if claim.control:
+                        row = _with_control(row, claim, *controls[claim.control])
                 report.rows.append(row)
     return report

@@ -52,7 +52,6 @@ METRICS: Mapping[str, Mapping[str, str]] = {
         "min_suction_gain_pct_below_1kg": "smallest suction gain over masses < 1 kg [%]",
         "area_ratio_50g_to_100g": "no-suction area at 50 g / at 100 g [1]",
         "suction_gain_pct_diff_50g_to_100g": "gain(50 g) - gain(100 g) [%]",
-        "max_drag_to_inertia_ratio_at_100g": "peak |F_drag| / peak |m a| at 100 g [1]",
         "ray_reach_drag_12deg_at_10kg_m": "reach along the 12 deg ray at 10 kg, drag only [m]",
         "ray_reach_drag_suction_12deg_at_10kg_m": "same with drag and suction [m]",
         "ray_reach_drag_30deg_at_10kg_m": "reach along the 30 deg ray at 10 kg, drag only [m]",

@@ -175,6 +175,10 @@ claims:
     required: true
     ci: true
     calibrated: true
+    control: suction_off
+    control_reason: >-
+      Suction off gives a 0 % gain, 34 points from the claim. The run fails if the engine's
+      pads do not seal or the eq. 5 force does not draw the tube in.
     note: >-
       Calibration target. The hand model's one fitted parameter, a common scale on the three
       spring preloads (hand_description/mechanics.yaml), was chosen on this claim with
@@ -198,6 +202,11 @@ claims:
     required: true
     ci: true
     calibrated: false
+    control: drag_off
+    control_reason: >-
+      Drag off makes the drag region the no-hydrodynamics one: 0 % gain, which a strict
+      positive trend fails. The run fails if drag pushes the tube out of the hand as often as
+      it carries it in.
     note: >-
       100 (A_drag / A_no_hydrodynamics − 1). The paper gives no size for this effect, so a
       coarse grid may not resolve it. Scored in CI (issue 10): every paper result of an
@@ -217,6 +226,12 @@ claims:
     required: true
     ci: true
     calibrated: false
+    control: suction_off
+    control_reason: >-
+      Suction off makes the suction slices the drag-only ones, so any gain is 0 and the claim,
+      which needs suction to enlarge the region by more than one cell pair, fails; it fails in
+      the run too if the engine's suction never pulls the tube into the hand (a pad that does
+      not seal, a force that does not reach the object).
     note: >-
       Strict (issue 10): the paper says suction increases the region, so equal areas (a 0 %
       gain) fail; the claim was '>=' until then. The id keeps its old name, which
@@ -289,6 +304,10 @@ claims:
     required: true
     ci: true
     calibrated: false
+    control: suction_off
+    control_reason: >-
+      Suction off gives both rays the same reach. The run fails unless suction extends the 12°
+      reach by more than the bisection's last bracket (1.25 mm).
     evidence: paper_result
     note: >-
       Reach of the region along the 12° ray, bisected to 2 mm (sweep.rays), with drag +
@@ -309,6 +328,10 @@ claims:
     required: true
     ci: true
     calibrated: false
+    control: suction_off
+    control_reason: >-
+      Suction off gives both rays the same reach. The run fails unless suction extends the 30°
+      reach by more than the bisection's last bracket (1.25 mm).
     evidence: paper_result
     note: >-
       Reach of the region along the 30° ray, bisected to 2 mm (sweep.rays), with drag +
@@ -329,6 +352,10 @@ claims:
     required: true
     ci: true
     calibrated: false
+    control: drag_off
+    control_reason: >-
+      Drag off gives the drag ray the no-hydrodynamics reach. The run fails unless drag
+      extends the 12° reach by more than one bisection bracket.
     evidence: paper_result
     note: >-
       Reach along the 12° ray, bisected to 2 mm, with drag vs without hydrodynamics.
@@ -346,12 +373,22 @@ claims:
     required: true
     ci: true
     calibrated: false
+    control: drag_off
+    control_reason: >-
+      Drag off gives the drag ray the no-hydrodynamics reach. The run fails unless drag
+      extends the 30° reach by more than one bisection bracket.
     evidence: paper_result
     note: >-
       Reach along the 30° ray, bisected to 2 mm, with drag vs without hydrodynamics.
       Strict: drag must extend the reach by at least one bisection step.
 
   # ---------------------------------------------------------------- mass_sweep
+  # Not scored: "at this mass, maximum drag becomes an order of magnitude greater than object
+  # inertia" (Sec. IV-B). The paper defines neither "object inertia" (m a at which instant, in
+  # which direction?) nor "maximum drag" (over the closing, or the hold?), so no number from
+  # the trials decides it, and a ratio of peaks would be decided by the contact impulses of
+  # the fingers' strike, not by the hydrodynamics the sentence is about. The plateau it
+  # explains is scored (area_ratio_50g_to_100g, suction_gain_plateau_50g_to_100g).
   - id: mass_sweep.area_no_suction_vs_mass
     experiment: mass_sweep
     metric: area_no_suction_m2_vs_mass
@@ -368,6 +405,12 @@ claims:
     required: true
     ci: true
     calibrated: false
+    control: mass_reversed
+    control_reason: >-
+      With the mass axis reversed a region that shrinks with mass grows with it, which fails
+      unless the areas are equal within one cell pair (then the claim held without mass
+      mattering, and is not discriminating). The run fails if a heavier cylinder is acquired
+      from more places.
     note: >-
       The simulated value is the largest successive area increase as mass grows. Scored in CI
       (issue 10): every paper result of an acquisition experiment is scored at the CI profile,
@@ -388,6 +431,10 @@ claims:
     required: true
     ci: true
     calibrated: false
+    control: mass_reversed
+    control_reason: >-
+      As area_no_suction_vs_mass, with suction: reversed, a shrinking region grows and the
+      claim fails unless nothing changed with mass.
     note: >-
       Scored in CI (issue 10): every paper result of an acquisition experiment is scored at the
       CI profile, so that CI shows what it decides and what it does not. The CI sweep has two
@@ -413,6 +460,10 @@ claims:
     required: false
     ci: true
     calibrated: false
+    control: mass_reversed
+    control_reason: >-
+      Reversed, a gain that fades with mass grows with it and fails; a gain that stays flat
+      within one cell's gain holds either way and is not discriminating.
     note: >-
       Not required. The gain is noisy at intermediate masses, and the pump sweep finds those
       masses the most sensitive. Scored in CI (issue 10): every paper result of an acquisition
@@ -435,6 +486,12 @@ claims:
     required: true
     ci: true
     calibrated: false
+    control: suction_x10
+    control_reason: >-
+      Sec. IV-C: aggressive suction is what extends the region of the most massive objects.
+      With the pump ten times stronger (Fig. 10's largest) the 10 kg gain must leave the no-
+      change band; if it stays within it, the grid cannot tell suction from none at 10 kg and
+      the pass is not evidence. The run fails if the RSRX pump already moves a 10 kg cylinder.
     note: >-
       CI restored (issue 10): the flag was switched off in commit c4e91d4 when the claim failed
       at the CI grid, which is no reason to stop scoring it. At the CI profile's 4 cm grid a
@@ -458,6 +515,11 @@ claims:
     required: true
     ci: true
     calibrated: false
+    control: suction_x10
+    control_reason: >-
+      With the pump ten times stronger the gain above 2 kg must exceed 10 % (Sec. IV-C); if it
+      does not, the claim holds whatever suction does. The run fails if the RSRX pump moves
+      the heavy cylinders.
     note: >-
       The maximum gain over swept masses > 2 kg. Scored in CI (issue 10): every paper result of
       an acquisition experiment is scored at the CI profile, so that CI shows what it decides
@@ -478,6 +540,10 @@ claims:
     required: true
     ci: true
     calibrated: false
+    control: suction_off
+    control_reason: >-
+      Suction off gives 0 % at 1 kg. The run fails unless the 1 kg region grows by at least 10
+      % plus one cell's gain.
     note: >-
       Scored in CI (issue 10): every paper result of an acquisition experiment is scored at the
       CI profile, so that CI shows what it decides and what it does not. The CI sweep has no 1
@@ -500,6 +566,10 @@ claims:
     required: true
     ci: true
     calibrated: false
+    control: suction_off
+    control_reason: >-
+      Suction off gives 0 % below 1 kg. The run fails unless every light mass gains at least
+      10 % plus one cell's gain.
     note: >-
       CI restored (issue 10): the flag was switched off in commit 1ddb681 when the claim failed
       at the CI grid, which is no reason to stop scoring it. At the CI profile's 4 cm grid a
@@ -523,6 +593,12 @@ claims:
     required: true
     ci: true
     calibrated: false
+    control: mass_reversed
+    control_reason: >-
+      Reversed, the 50 g and 100 g slots hold the two heaviest cylinders, whose regions differ
+      if mass matters at all there; a ratio of 1 in both says the grid does not resolve mass.
+      The run fails if the lighter cylinder is acquired from more or fewer places than the 100
+      g one by over 10 %.
     note: >-
       Ratio of the no-suction region areas at 50 g and 100 g. Scored in CI (issue 10): every
       paper result of an acquisition experiment is scored at the CI profile, so that CI shows
@@ -543,32 +619,16 @@ claims:
     required: false
     ci: true
     calibrated: false
+    control: mass_reversed
+    control_reason: >-
+      Reversed, the compared gains are those of the two heaviest cylinders; the claim must
+      then fail unless suction's gain does not depend on mass anywhere.
     note: >-
       gain(50 g) − gain(100 g). Not required: it is a difference of two grid-count ratios, and
       the paper warns that flows induced by finger motion, which it does not model, matter most
       for light objects. Scored in CI (issue 10): every paper result of an acquisition
       experiment is scored at the CI profile, so that CI shows what it decides and what it does
       not. The CI sweep has no 50 g mass, so the CI row is not run.
-
-  - id: mass_sweep.drag_to_inertia_ratio_at_100g
-    experiment: mass_sweep
-    metric: max_drag_to_inertia_ratio_at_100g
-    source: Sec. IV-B
-    quote: 'The overall grasp region of the hand, and attractive effect due to suction, plateaus for objects less than 100 g; at this mass, maximum drag becomes an order of magnitude greater than object inertia.'
-    kind: range
-    low: 3.162
-    high: 31.62
-    unit: '1'
-    tolerance_reason: '"An order of magnitude" is read as 10 within half a decade: [10^0.5, 10^1.5].'
-    evidence: paper_result
-    required: false
-    ci: true
-    calibrated: false
-    note: >-
-      Peak |F_drag| over peak |m a| of the 100-g cylinder during acquisition. Not required: the
-      paper does not define "object inertia". Scored in CI (issue 10): every paper result of an
-      acquisition experiment is scored at the CI profile, so that CI shows what it decides and
-      what it does not.
 
   - id: mass_sweep.ray_12deg_suction_change_at_10kg
     experiment: mass_sweep
@@ -582,6 +642,11 @@ claims:
     required: true
     ci: true
     calibrated: false
+    control: suction_x10
+    control_reason: >-
+      With the pump ten times stronger (Sec. IV-C, Fig. 10) the 10 kg reach along 12° must
+      change by more than one bisection bracket; otherwise the ray cannot see suction at 10 kg
+      and the pass is not evidence. The run fails if the RSRX pump extends the 10 kg reach.
     evidence: paper_result
     note: >-
       |reach with suction - reach without| along the 12° ray at 10 kg, each bisected to
@@ -599,6 +664,10 @@ claims:
     required: true
     ci: true
     calibrated: false
+    control: suction_x10
+    control_reason: >-
+      As the 12° ray: with the pump ten times stronger the 30° reach at 10 kg must change by
+      more than one bisection bracket.
     evidence: paper_result
     note: >-
       |reach with suction - reach without| along the 30° ray at 10 kg, each bisected to
@@ -617,6 +686,11 @@ claims:
     required: true
     ci: true
     calibrated: false
+    control: suction_off
+    control_reason: >-
+      Suction off gives 0 % at every pump scale: no step up, which the strict trend fails. The
+      run fails if a stronger pump does not enlarge the mass-averaged region by more than one
+      cell's gain.
     note: >-
       The simulated value is the smallest successive step of the mass-averaged gain as the pump
       scale grows. The CI sweep has one mass (1 kg) and the scales 1 and 5. CI restored (issue
@@ -642,6 +716,10 @@ claims:
     required: false
     ci: true
     calibrated: false
+    control: suction_off
+    control_reason: >-
+      Suction off leaves no sensitivity to fit. The run fails if the sensitivity is linear in
+      mass (r² above 0.9).
     note: >-
       Sensitivity = d(gain)/d(pump scale) per mass (least squares over scales). Not required:
       this project, not the paper, defines the nonlinearity measure. Scored in CI (issue 10):
@@ -662,6 +740,11 @@ claims:
     required: true
     ci: true
     calibrated: false
+    control: suction_off
+    control_reason: >-
+      Suction off makes every mass equally insensitive, and the first mass, 0.1 kg, the most
+      sensitive: outside [0.5, 2] kg. The run fails if the light or the heavy cylinders
+      respond most to the pump.
     note: >-
       The mass with the largest sensitivity d(gain)/d(pump scale). The swept masses must include
       points inside [0.5, 2] kg and on both sides of it. Scored in CI (issue 10): every paper
@@ -681,6 +764,10 @@ claims:
     required: false
     ci: true
     calibrated: false
+    control: suction_off
+    control_reason: >-
+      Suction off gives 0 % at 10 kg. The run fails unless the strongest pump enlarges the 10
+      kg region by more than one cell pair.
     note: >-
       Gain at 10 kg with the largest pump scale in the sweep. Not required: the paper gives no
       Fig. 10 scale at which this appears. Scored in CI (issue 10): every paper result of an
@@ -700,6 +787,10 @@ claims:
     required: true
     ci: true
     calibrated: false
+    control: suction_off
+    control_reason: >-
+      Suction off gives 0 %. The run fails unless suction enlarges the aligned region by more
+      than one cell pair.
     note: >-
       CI restored (issue 10): the flag was switched off in commit 1ddb681 when the claim failed
       at the CI grid, which is no reason to stop scoring it. At the CI profile's 4 cm grid a
@@ -719,6 +810,10 @@ claims:
     required: true
     ci: true
     calibrated: false
+    control: suction_off
+    control_reason: >-
+      Suction off gives 0 %. The run fails unless suction enlarges the tilted region by more
+      than one cell pair.
     note: >-
       The tilted gain is smaller than the aligned one, so a coarse grid may not resolve it.
       Scored in CI (issue 10): every paper result of an acquisition experiment is scored at the
@@ -737,6 +832,11 @@ claims:
     required: true
     ci: true
     calibrated: false
+    control: tilt_off
+    control_reason: >-
+      Tilt off makes the tilted regions the aligned ones: equal gains, which the strict
+      ordering fails. The run fails unless the tilt lowers the gain by more than one cell's
+      gain.
     note: >-
       Scored in CI (issue 10): every paper result of an acquisition experiment is scored at the
       CI profile, so that CI shows what it decides and what it does not. Strict (issue 10): the
@@ -755,6 +855,11 @@ claims:
     required: false
     ci: true
     calibrated: false
+    control: tilt_off
+    control_reason: >-
+      Tilt off gives the aligned cylinder's two-finger grasps; if it has as many, tilt did not
+      make them and the pass is not evidence. The run fails if the tilted cylinder never
+      settles between two fingers.
     note: >-
       Not required. Two-finger grasps appear only at a few edge cells and depend on the contact
       details of the hand model. Scored in CI (issue 10): every paper result of an acquisition
@@ -775,6 +880,11 @@ claims:
     required: false
     ci: true
     calibrated: false
+    control: tilt_off
+    control_reason: >-
+      Tilt off gives the aligned cylinder's two-finger grasps; the pass is evidence only if
+      they are not near the edge too, or absent. The run fails if the tilted two-finger grasps
+      lie deep inside the region.
     note: >-
       Mean distance, in grid cells, from each two-finger grasp cell to the nearest cell outside
       the acquisition region. It is not run when there are no two-finger grasps. Not required,
@@ -981,15 +1091,18 @@ claims:
       The bounds are the paper's, atan(0.20) and atan(0.34) (Table I's dynamic and static μ for
       acrylic in water); the 1° band is the resolution of the measurement, the vertex-angle step
       of the sweep around α_c (1° at every profile).
-    evidence: paper_result
+    evidence: engine_fidelity
     required: true
     ci: true
     calibrated: false
     note: >-
       The pinch by the hand (harness.trials.hand_pinch): two straight fingers closed by their
       tendons, the squeeze whatever the tension, the finger and the contact make of it. The
-      limit is the largest vertex angle held at the motor's full tension. Scored in CI: the CI
-      profile has 11° and 12° either side of atan(0.20).
+      limit is the largest vertex angle held at the motor's full tension. Engine fidelity, not a
+      paper result: without suction eq. (7) puts the limit at atan μ whatever the squeeze, and
+      μ is the Table I value the harness sets, so the angle checks that the engine's friction
+      cone honours that μ under the hand's own squeeze. Scored in CI: the CI profile has 11° and
+      12° either side of atan(0.20).
 
   - id: triangle_pinch_hand.limit_angle_higher_with_suction
     experiment: triangle_pinch_hand
@@ -1004,6 +1117,11 @@ claims:
     required: true
     ci: true
     calibrated: false
+    control: suction_off
+    control_reason: >-
+      Suction off makes the suction pinch the plain one: the same limit angle, which the
+      strict ordering fails. The run fails if suction's pull on the prism does not let the
+      fingers hold a wider vertex angle.
     note: >-
       With suction (its reaction on the fingers, as in the acquisition trials), the largest
       vertex angle the hand holds at full tension, against the same without suction. Strict:
@@ -1022,17 +1140,18 @@ claims:
     tolerance_reason: >-
       The paper says "approximately", and its pinch force was measured to ±0.3 N, so the bound
       is relaxed by 0.3 N.
-    evidence: paper_result
+    evidence: model_input
     required: true
     ci: true
     calibrated: false
     note: >-
       The largest squeeze the hand holds without suction, read from the engine's contacts (the
-      mean of the two pads' normal forces over the final hold), not the tension's ideal squeeze:
-      the motor's cap is sized on 5.5 N at a straight finger's orifice with the springs at their
-      preload, and what the pads measure differs by the pose's spring torque and where along
-      the pad the contact force acts. The lower side is not scored: "maximum pinch force
-      changes with object size" (Fig. 15).
+      mean of the two pads' normal forces over the final hold), not the tension's ideal squeeze.
+      Model input, not a paper result: the motor's cap is sized on the paper's 5.5 N at a
+      straight finger's orifice with the springs at their preload, so the measured maximum is
+      bounded by the input and differs from it only by the pose's spring torque and where along
+      the pad the contact force acts. The lower side is not scored: "maximum pinch force changes
+      with object size" (Fig. 15).
 
   # ---------------------------------------------------------------- pinch_map
   - id: pinch_map.critical_angle_deg.acrylic.water.static

@@ -233,7 +233,10 @@ def test_mass_sweep_known_gains():
     assert m["suction_gain_pct_diff_50g_to_100g"] == pytest.approx(0.0)
     assert m["mass_gain_below_threshold_kg"] == 5.0  # 12.5 % at 2 kg, then 0 %
     assert reduce_series(m["area_suction_m2_vs_mass"], "non_increasing") == pytest.approx(0.0)
-    assert "max_drag_to_inertia_ratio_at_100g" not in m  # no acceleration column
+    # what the sampling resolves: one mirrorless 1 cm cell; the gain one cell makes at 10 kg
+    assert m["resolution"]["area_no_suction_m2_vs_mass"] == pytest.approx(STEP * STEP)
+    a10 = dict(m["area_no_suction_m2_vs_mass"])[10.0]
+    assert m["resolution"]["suction_gain_pct_at_10kg"] == pytest.approx(100 * STEP * STEP / a10)
 
 
 def test_pump_sweep_known_sensitivities():

@@ -9,6 +9,7 @@ from suctionbench.harness.scoring.metrics.acquisition import (
     pump_gain_table,
 )
 from suctionbench.harness.scoring.metrics.common import (
+    RESOLUTION_KEY,
     Metrics,
     Series,
     engine_spread,
@@ -44,6 +45,7 @@ from suctionbench.harness.scoring.metrics.suction_curve import suction_inputs, s
 
 __all__ = [
     "ACQUISITION_EXPERIMENTS",
+    "RESOLUTION_KEY",
     "WATER_VISCOSITY_PAS",
     "Metrics",
     "Series",

@@ -16,18 +16,23 @@ import pandas as pd
 
 from suctionbench.harness.physics import CYLINDER_DRAG_COEFFICIENT, WATER_DENSITY_KGM3
 from suctionbench.harness.scoring.metrics.common import (
+    RESOLUTION_KEY,
     Metrics,
     Series,
     _acq_setup,
     _finite,
     _peak,
     _put,
+    _put_resolution,
     _unique_floats,
+    cell_pair_area_m2,
+    gain_resolution_pct,
     metric_key,
     slice_rows,
 )
 from suctionbench.harness.scoring.metrics.regions import (
     bisection_reach_m,
+    bisection_step_m,
     edge_distance_cells,
     gain_pct,
     ray_reach_m,
@@ -122,6 +127,13 @@ def _max_reynolds(df: pd.DataFrame, params: Mapping[str, Any]) -> float | None:
     return rho * speed * diameter / WATER_VISCOSITY_PAS
 
 
+def _merge(out: Metrics, more: Metrics) -> None:
+    """Adds ``more`` to ``out``, resolutions included."""
+    out.update({k: v for k, v in more.items() if k != RESOLUTION_KEY})
+    for name, value in more.get(RESOLUTION_KEY, {}).items():
+        _put_resolution(out, name, value)
+
+
 def _ray_metrics(rays: pd.DataFrame, suffix: str = "") -> Metrics:
     """``ray_reach_<condition>_<angle>deg<suffix>_m`` of every ray the samples hold."""
     out: Metrics = {}
@@ -130,7 +142,9 @@ def _ray_metrics(rays: pd.DataFrame, suffix: str = "") -> Metrics:
     for condition, name in _CONDITION_NAMES.items():
         rows = slice_rows(rays, condition=condition)
         for angle in _unique_floats(rows, "ray_angle_deg"):
-            _put(out, f"ray_reach_{name}_{angle:g}deg{suffix}_m", bisection_reach_m(rows, angle))
+            metric = f"ray_reach_{name}_{angle:g}deg{suffix}_m"
+            _put(out, metric, bisection_reach_m(rows, angle))
+            _put_resolution(out, metric, bisection_step_m(rows, angle))
     return out
 
 
@@ -150,6 +164,13 @@ def _grid_metrics(df: pd.DataFrame, params: Mapping[str, Any], rays: bool) -> Me
     _put(out, "area_drag_suction_m2", areas["drag_suction"])
     _put(out, "suction_gain_pct", _gain(areas["drag_suction"], areas["drag"]))
     _put(out, "drag_gain_pct", _gain(areas["drag"], areas["no_hydro"]))
+    cell = cell_pair_area_m2(steps, mirror)
+    for name, area in (("none", "no_hydro"), ("drag", "drag"), ("drag_suction", "drag_suction")):
+        _put_resolution(out, f"area_{name}_m2", cell if areas[area] is not None else None)
+    if areas["drag_suction"] is not None:
+        _put_resolution(out, "suction_gain_pct", gain_resolution_pct(cell, areas["drag"]))
+    if areas["drag"] is not None:
+        _put_resolution(out, "drag_gain_pct", gain_resolution_pct(cell, areas["no_hydro"]))
     _put(out, "closing_time_s", _closing_time_s(df))
     _put(out, "max_fingertip_speed_ms", _empty_hand_peak_speed_ms(df))
     speeds = _finite(df["peak_fingertip_speed_ms"]) if "peak_fingertip_speed_ms" in df else []
@@ -158,7 +179,7 @@ def _grid_metrics(df: pd.DataFrame, params: Mapping[str, Any], rays: bool) -> Me
         _put(out, "fingertip_speed_max_ms", float(max(speeds)))
     _put(out, "max_object_reynolds", _max_reynolds(df, params))
     if rays and not samples.empty:
-        out.update(_ray_metrics(samples))
+        _merge(out, _ray_metrics(samples))
     elif rays:
         for condition in ("drag", "drag_suction"):
             rows = slice_rows(df, condition=condition)
@@ -167,6 +188,7 @@ def _grid_metrics(df: pd.DataFrame, params: Mapping[str, Any], rays: bool) -> Me
             for angle in _RAY_ANGLES_DEG:
                 name = f"ray_reach_{condition}_{angle:.0f}deg_m"
                 _put(out, name, ray_reach_m(rows, angle, steps))
+                _put_resolution(out, name, min(steps))
     return out
 
 
@@ -216,36 +238,55 @@ def _mass_sweep_metrics(df: pd.DataFrame, params: Mapping[str, Any]) -> Metrics:
     _put(out, "suction_gain_pct_vs_mass", gain)
     _put(out, "suction_gain_pct_at_10kg", _at(gain, 10.0))
     _put(out, "suction_gain_pct_at_1kg", _at(gain, 1.0))
-    above = [g for m, g in gain if m > 2.0 * (1.0 + 1e-9)]
-    below = [g for m, g in gain if m < 1.0 * (1.0 - 1e-9)]
-    _put(out, "max_suction_gain_pct_above_2kg", max(above) if above else None)
-    _put(out, "min_suction_gain_pct_below_1kg", min(below) if below else None)
+    above = [(g, m) for m, g in gain if m > 2.0 * (1.0 + 1e-9)]
+    below = [(g, m) for m, g in gain if m < 1.0 * (1.0 - 1e-9)]
+    _put(out, "max_suction_gain_pct_above_2kg", max(above)[0] if above else None)
+    _put(out, "min_suction_gain_pct_below_1kg", min(below)[0] if below else None)
+    cell = cell_pair_area_m2(steps, mirror)
+
+    def gain_res(mass: float) -> float | None:
+        return gain_resolution_pct(cell, _at(area_d, mass))
+
+    if area_d:
+        _put_resolution(out, "area_no_suction_m2_vs_mass", cell)
+    if area_s:
+        _put_resolution(out, "area_suction_m2_vs_mass", cell)
+    if gain:  # a step of the series is resolved no finer than its coarsest point
+        _put_resolution(out, "suction_gain_pct_vs_mass", max(gain_res(m) or 0.0 for m, _ in gain))
+    for metric, mass in (("suction_gain_pct_at_10kg", 10.0), ("suction_gain_pct_at_1kg", 1.0)):
+        if metric in out:
+            _put_resolution(out, metric, gain_res(mass))
+    if above:  # the resolution at the mass that sets the value
+        _put_resolution(out, "max_suction_gain_pct_above_2kg", gain_res(max(above)[1]))
+    if below:
+        _put_resolution(out, "min_suction_gain_pct_below_1kg", gain_res(min(below)[1]))
     a50, a100 = _at(area_d, 0.05), _at(area_d, 0.1)
     if a50 is not None and a100 is not None:
         _put(out, "area_ratio_50g_to_100g", 1.0 + gain_pct(a50, a100) / 100.0)
     g50, g100 = _at(gain, 0.05), _at(gain, 0.1)
     if g50 is not None and g100 is not None and math.isfinite(g50) and math.isfinite(g100):
         _put(out, "suction_gain_pct_diff_50g_to_100g", g50 - g100)
-    rows = slice_rows(df, object_mass_kg=0.1)
-    inertia = _peak(rows, "peak_inertia_n")
-    if inertia is None:
-        accel = _peak(rows, "peak_object_accel_ms2", "peak_accel_ms2")
-        inertia = None if accel is None else 0.1 * accel
-    drag = _peak(rows, "peak_drag_n")
-    if drag is not None and inertia is not None and inertia > 0.0:
-        _put(out, "max_drag_to_inertia_ratio_at_100g", drag / inertia)
+        _put_resolution(
+            out, "suction_gain_pct_diff_50g_to_100g", max(gain_res(0.05) or 0, gain_res(0.1) or 0)
+        )
     threshold = float(params.get("gain_threshold_pct", _DEFAULT_GAIN_THRESHOLD_PCT))
     _put(out, "mass_gain_below_threshold_kg", _fade_mass_kg(gain, threshold))
     for mass in _unique_floats(samples, "object_mass_kg"):
         suffix = "_at_" + f"{mass:g}".replace(".", "p") + "kg"
         reach = _ray_metrics(slice_rows(samples, object_mass_kg=mass), suffix)
-        out.update(reach)
+        _merge(out, reach)
         for angle in _unique_floats(samples, "ray_angle_deg"):
             with_ = reach.get(f"ray_reach_drag_suction_{angle:g}deg{suffix}_m")
             without = reach.get(f"ray_reach_drag_{angle:g}deg{suffix}_m")
             if with_ is not None and without is not None:
                 name = f"ray_reach_suction_change_{angle:g}deg{suffix}_m"
                 _put(out, name, abs(float(with_) - float(without)))
+                steps_m = [
+                    reach.get(RESOLUTION_KEY, {}).get(f"ray_reach_{c}_{angle:g}deg{suffix}_m")
+                    for c in ("drag_suction", "drag")
+                ]
+                known = [v for v in steps_m if v is not None]
+                _put_resolution(out, name, max(known) if known else None)
     return out
 
 
@@ -326,6 +367,16 @@ def _pump_sweep_metrics(df: pd.DataFrame, params: Mapping[str, Any]) -> Metrics:
         if gains:
             averaged.append((scale, float(np.mean(gains))))
     _put(out, "suction_gain_pct_vs_pump_scale", averaged)
+    cell = cell_pair_area_m2(steps, mirror)
+    drag_areas = {m: _area(df, steps, mirror, condition="drag", object_mass_kg=m) for m in masses}
+    if averaged:  # a mass-averaged gain moves by at least one cell pair of one mass's region
+        resolutions = [gain_resolution_pct(cell, a) for a in drag_areas.values()]
+        known = [r for r in resolutions if r is not None]
+        _put_resolution(
+            out,
+            "suction_gain_pct_vs_pump_scale",
+            min(known) / max(1, len(known)) if known else None,
+        )
     sensitivity: Series = []
     for mass in masses:
         pts = [(s, _at(table[s], mass)) for s in scales]
@@ -339,6 +390,9 @@ def _pump_sweep_metrics(df: pd.DataFrame, params: Mapping[str, Any]) -> Metrics:
         best = max(sensitivity, key=lambda p: p[1])
         _put(out, "most_sensitive_mass_kg", best[0])
     _put(out, "suction_gain_pct_at_10kg_max_scale", _at(table[scales[-1]], 10.0))
+    if "suction_gain_pct_at_10kg_max_scale" in out:
+        a10 = _area(df, steps, mirror, condition="drag", object_mass_kg=10.0)
+        _put_resolution(out, "suction_gain_pct_at_10kg_max_scale", gain_resolution_pct(cell, a10))
     return out
 
 
@@ -358,11 +412,23 @@ def _tilt_metrics(df: pd.DataFrame, params: Mapping[str, Any]) -> Metrics:
         rows = slice_rows(df, tilt_deg=0.0)
         a_s, a_d = (_area(rows, steps, mirror, condition=c) for c in ("drag_suction", "drag"))
         _put(out, "suction_gain_pct_aligned", _gain(a_s, a_d))
+        if a_s is not None:
+            _put_resolution(
+                out,
+                "suction_gain_pct_aligned",
+                gain_resolution_pct(cell_pair_area_m2(steps, mirror), a_d),
+            )
     if tilted:
         tilt = max(tilted, key=abs)
         rows = slice_rows(df, tilt_deg=tilt)
         a_s, a_d = (_area(rows, steps, mirror, condition=c) for c in ("drag_suction", "drag"))
         _put(out, "suction_gain_pct_tilted", _gain(a_s, a_d))
+        if a_s is not None:
+            _put_resolution(
+                out,
+                "suction_gain_pct_tilted",
+                gain_resolution_pct(cell_pair_area_m2(steps, mirror), a_d),
+            )
         cells = two_finger_cells(rows)
         _put(out, "two_finger_grasp_count_tilted", float(len(cells)))
         distances: list[float] = []

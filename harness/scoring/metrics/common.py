@@ -23,6 +23,11 @@ Conventions of the whole package (Stuart et al., IEEE T-RO 2019, Secs. IV-V):
   `reduce_series` reduces one to the scalar a trend claim scores (`harness.scoring.claims`).
 - Metrics that depend on a claim's ``condition`` (Table I's material and medium, Fig. 14's μ)
   are keyed ``metric_key(metric, condition)``, e.g. ``mu_static{material=acrylic,medium=air}``.
+- Resolutions (`RESOLUTION_KEY`): a metric that counts grid cells or bisection steps also
+  records what its sampling resolves, in its own unit: one mirrored cell pair for an area, the
+  gain that one cell pair makes for a gain, the last bracket of the bisection for a ray's
+  reach. ``metrics[RESOLUTION_KEY][name]`` holds it; `harness.scoring.claims.evaluate_claim`
+  takes it as the smallest change that counts.
 - A metric a table cannot support (a column or a sweep point missing) is absent from the
   result, which scores ``not_run``. Missing data never becomes a number.
 
@@ -42,7 +47,11 @@ import pandas as pd
 Series = list[tuple[float, float]]
 """A ``*_vs_<x>`` metric: ``(x, value)`` pairs sorted by x."""
 
-Metrics = dict[str, float | Series]
+Metrics = dict[str, Any]
+"""Metric name -> float or `Series`; plus `RESOLUTION_KEY` -> {metric name -> resolution}."""
+
+RESOLUTION_KEY = "resolution"
+"""The entry of an engine's metrics that maps a metric to what its sampling resolves."""
 
 
 # ----------------------------------------------------------------------------- small helpers
@@ -183,6 +192,24 @@ def _put(out: Metrics, name: str, value: float | Series | None) -> None:
             out[name] = sorted(value)
         return
     out[name] = float(value)
+
+
+def _put_resolution(out: Metrics, name: str, value: float | None) -> None:
+    """Records what metric ``name``'s sampling resolves (module docstring)."""
+    if value is not None and not math.isnan(value):
+        out.setdefault(RESOLUTION_KEY, {})[name] = float(value)
+
+
+def cell_pair_area_m2(steps: tuple[float, float], mirror: bool) -> float:
+    """One mirrored cell pair of a region: the smallest area change its grid resolves [m^2]."""
+    return steps[0] * steps[1] * (2.0 if mirror else 1.0)
+
+
+def gain_resolution_pct(cell_m2: float, area_without_m2: float | None) -> float | None:
+    """The gain one cell pair makes over the region without the effect [%]; inf if empty."""
+    if area_without_m2 is None:
+        return None
+    return math.inf if area_without_m2 <= 0.0 else 100.0 * cell_m2 / area_without_m2
 
 
 def _peak(df: pd.DataFrame, *columns: str) -> float | None:

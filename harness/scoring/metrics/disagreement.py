@@ -107,7 +107,9 @@ def disagreement(
             out["iou"].append(
                 {"slice": slice_, "label": _slice_label(slice_), "pairs": pairs, "all": overall}
             )
-    names = sorted({k for m in metrics.values() for k, v in m.items() if not isinstance(v, list)})
+    names = sorted(
+        {k for m in metrics.values() for k, v in m.items() if not isinstance(v, list | dict)}
+    )
     for metric in names:
         values = {e: m.get(metric) for e, m in metrics.items()}
         values = {e: v for e, v in values.items() if v is not None}

@@ -404,6 +404,37 @@ def region_table(df: pd.DataFrame, params) -> pd.DataFrame:
     )  # fmt: skip
 
 
+def _ray_samples(df: pd.DataFrame, angle_deg: float) -> pd.Series | None:
+    """Radius -> fraction of successful trials of one ray's bisection samples, or None."""
+    if df.empty or RAY_ANGLE_COLUMN not in df.columns:
+        return None
+    angles = pd.to_numeric(df[RAY_ANGLE_COLUMN], errors="coerce").to_numpy(dtype=float)
+    rows = df[np.isclose(angles, angle_deg, rtol=0.0, atol=1e-9)]
+    if rows.empty:
+        return None
+    frame = pd.DataFrame(
+        {"r": np.round(rows[RAY_RADIUS_COLUMN].to_numpy(dtype=float), _DECIMALS),
+         "ok": _success(rows).astype(float)}
+    )  # fmt: skip
+    return frame.groupby("r", sort=True)["ok"].mean()
+
+
+def bisection_step_m(df: pd.DataFrame, angle_deg: float) -> float | None:
+    """What one ray's bisection resolves: its last bracket, from the reach to the nearest
+    failed radius beyond it [m] (1.25 mm for a 0.16 m bracket halved to 2 mm or less).
+
+    Returns:
+        The bracket width [m]; None without samples or without a failed radius beyond the reach
+        (the search stopped at its limit).
+    """
+    per_radius = _ray_samples(df, angle_deg)
+    if per_radius is None:
+        return None
+    reach = ray_reach_from_samples({float(r): bool(v >= 0.5) for r, v in per_radius.items()})
+    beyond = [float(r) for r, v in per_radius.items() if v < 0.5 and float(r) > reach]
+    return round(min(beyond) - reach, _DECIMALS) if beyond else None
+
+
 def bisection_reach_m(df: pd.DataFrame, angle_deg: float) -> float | None:
     """The reach of one slice along one ray, from its bisection samples (Sec. IV-A, Fig. 7).
 
@@ -418,15 +449,7 @@ def bisection_reach_m(df: pd.DataFrame, angle_deg: float) -> float | None:
     Returns:
         The reach [m]; None when the table has no samples on that ray.
     """
-    if df.empty or RAY_ANGLE_COLUMN not in df.columns:
+    per_radius = _ray_samples(df, angle_deg)
+    if per_radius is None:
         return None
-    angles = pd.to_numeric(df[RAY_ANGLE_COLUMN], errors="coerce").to_numpy(dtype=float)
-    rows = df[np.isclose(angles, angle_deg, rtol=0.0, atol=1e-9)]
-    if rows.empty:
-        return None
-    frame = pd.DataFrame(
-        {"r": np.round(rows[RAY_RADIUS_COLUMN].to_numpy(dtype=float), _DECIMALS),
-         "ok": _success(rows).astype(float)}
-    )  # fmt: skip
-    per_radius = frame.groupby("r", sort=True)["ok"].mean()
     return ray_reach_from_samples({float(r): bool(v >= 0.5) for r, v in per_radius.items()})
