@@ -59,7 +59,13 @@ from suctionbench.harness.scoring.baseline import (
 )
 from suctionbench.harness.scoring.check_args import add_check_arguments
 from suctionbench.harness.scoring.claims import EVIDENCE, PublishedResults, load_published
-from suctionbench.harness.scoring.rows import EVIDENCE_TITLES, CheckReport, CheckRow, score_run
+from suctionbench.harness.scoring.rows import (
+    EVIDENCE_TITLES,
+    CheckReport,
+    CheckRow,
+    control_cell,
+    score_run,
+)
 from suctionbench.harness.scoring.run_data import (
     ExperimentData,
     RunData,
@@ -166,16 +172,6 @@ _HEADER = (
     "verdict", "claim", "engine", "simulated", "expected", "error", "resolution", "control",
     "flags", "note",
 )  # fmt: skip
-
-
-def control_cell(r: CheckRow) -> str:
-    """The control column: ``name: fails`` (a discriminating pass), ``name: HOLDS`` (a pass that
-    is no evidence), ``name: not run``; "" for a claim without control."""
-    if not r.control:
-        return ""
-    if r.discriminating is None:
-        return f"{r.control}: {r.control_verdict.replace('_', ' ')}" if r.control_verdict else ""
-    return f"{r.control}: {'fails' if r.discriminating else 'HOLDS'}"
 
 
 def _cells(r: CheckRow) -> tuple[str, ...]:

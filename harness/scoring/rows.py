@@ -31,7 +31,7 @@ from suctionbench.harness.scoring.metrics import (
 )
 from suctionbench.harness.scoring.run_data import ExperimentData, RunData
 
-__all__ = ["EVIDENCE_TITLES", "CheckReport", "CheckRow", "score_claim", "score_run"]
+__all__ = ["EVIDENCE_TITLES", "CheckReport", "CheckRow", "control_cell", "score_claim", "score_run"]
 
 EVIDENCE_TITLES: dict[str, str] = {
     "paper_result": "Paper results (what the paper found, reproduced by simulation)",
@@ -131,6 +131,16 @@ class CheckRow:
                 extra = f"{key} is {value}"
                 out["note"] = f"{out['note']}; {extra}" if out["note"] else extra
         return out
+
+
+def control_cell(r: CheckRow) -> str:
+    """``name: fails`` (a discriminating pass), ``name: HOLDS`` (a pass that is no evidence),
+    ``name: not run``; "" for a claim without control."""
+    if not r.control:
+        return ""
+    if r.discriminating is None:
+        return f"{r.control}: {r.control_verdict.replace('_', ' ')}" if r.control_verdict else ""
+    return f"{r.control}: {'fails' if r.discriminating else 'HOLDS'}"
 
 
 @dataclass

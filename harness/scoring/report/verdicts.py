@@ -12,7 +12,7 @@ from __future__ import annotations
 from suctionbench.harness.scoring.claims import EVIDENCE, PublishedResults
 from suctionbench.harness.scoring.report.common import _fmt
 from suctionbench.harness.scoring.report.text import _md_table
-from suctionbench.harness.scoring.rows import EVIDENCE_TITLES, CheckReport, CheckRow
+from suctionbench.harness.scoring.rows import EVIDENCE_TITLES, CheckReport, CheckRow, control_cell
 
 
 def _count_text(c: dict[str, int]) -> str:
@@ -20,14 +20,44 @@ def _count_text(c: dict[str, int]) -> str:
     return text + (f" ({c['xfail']} of them expected failures)" if c["xfail"] else "")
 
 
+def discrimination_table(report: CheckReport) -> list[str]:
+    """Per engine: paper results that hold and fail under their control (the evidence), that
+    hold under it too, that fail, and that are not run."""
+    engines = sorted({r.engine for r in report.claim_rows("paper_result")})
+    lines = [
+        "| engine | held, discriminating | held under the control too | held, control not "
+        "scored | fail | not run |",
+        "|---|---|---|---|---|---|",
+    ]
+    for engine in engines:
+        rows = [r for r in report.claim_rows("paper_result") if r.engine == engine]
+        held = [r for r in rows if r.verdict == "pass"]
+        yes = sum(r.discriminating is True for r in held)
+        no = sum(r.discriminating is False for r in held)
+        fail = sum(r.verdict == "fail" for r in rows)
+        not_run = sum(r.verdict == "not_run" for r in rows)
+        lines.append(f"| {engine} | {yes} | {no} | {len(held) - yes - no} | {fail} | {not_run} |")
+    return lines
+
+
 def _headline_section(report: CheckReport) -> list[str]:
     paper = report.counts("paper_result")
     total = len(report.claim_rows("paper_result"))
     out = [
-        f"**Headline: {paper['pass']} of {total} paper-result claim × engine rows pass** "
-        f"({paper['fail']} fail, {paper['not_run']} not run; {paper['xfail']} of those are "
+        f"**Headline: {paper['discriminating']} of {total} paper-result claim × engine rows "
+        f"hold and fail under their control** ({paper['pass']} hold, of which "
+        f"{paper['non_discriminating']} hold under their control too and are no evidence; "
+        f"{paper['fail']} fail, {paper['not_run']} not run; {paper['xfail']} of those are "
         f"expected failures of the accepted baseline). Exit code of `suctionbench check`: "
         f"{report.exit_code}.",
+        "",
+        "A paper result counts only when it could have failed: each names its control, the one "
+        "change to the model under which it must not hold (suction off, drag off, tilt off, "
+        "the mass axis reversed, or a pump ten times stronger for a claim that suction does "
+        "not matter), and a difference smaller than what the sampling resolves (one mirrored "
+        "cell pair, one bisection bracket) is no difference.",
+        "",
+        *discrimination_table(report),
         "",
         "Only paper results count here: what the paper found and the harness reproduces by "
         "simulation. Model inputs (numbers the harness takes from the paper) and engine "
@@ -129,7 +159,9 @@ def _claims_section(report: CheckReport) -> list[str]:
                 "expected",
                 "simulated",
                 "error / margin",
+                "resolution",
                 "verdict",
+                "control",
                 "required",
                 "calibrated",
                 "note",
@@ -142,7 +174,9 @@ def _claims_section(report: CheckReport) -> list[str]:
                     r.expected,
                     _fmt(r.simulated),
                     _fmt(r.error),
+                    _fmt(r.resolution) if r.resolution is not None else "",
                     "expected failure" if r.status == "xfail" else r.verdict,
+                    control_cell(r),
                     "yes" if r.required else "no",
                     "yes" if r.calibrated else "no",
                     r.known or r.note,
