@@ -2,7 +2,10 @@
 
 A reproduce run directory holds one sub-directory per paper experiment (each a complete
 single-experiment run: `trials.parquet`, `run.json`, `log.mcap`), a top-level `run.json`
-naming them, and, at the end, `report.md` with its figures. Every step resumes: running the
+naming them, and, at the end, `report.md` with its figures. An experiment whose claims name a
+run control (`harness.scoring.controls`, e.g. the pump ten times stronger) holds it in
+``<experiment>/controls/<name>/``, a single-experiment run of its own that reuses the
+experiment's finished trials wherever the control leaves a record unchanged. Every step resumes: running the
 same command again skips the trials already done.
 
 Experiments share trials: a trial record is the whole input of its trial, so a record that an
