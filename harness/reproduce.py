@@ -5,8 +5,8 @@ single-experiment run: `trials.parquet`, `run.json`, `log.mcap`), a top-level `r
 naming them, and, at the end, `report.md` with its figures. An experiment whose claims name a
 run control (`harness.scoring.controls`, e.g. the pump ten times stronger) holds it in
 ``<experiment>/controls/<name>/``, a single-experiment run of its own that reuses the
-experiment's finished trials wherever the control leaves a record unchanged. Every step resumes: running the
-same command again skips the trials already done.
+experiment's finished trials wherever the control leaves a record unchanged. Every step
+resumes: running the same command again skips the trials already done.
 
 Experiments share trials: a trial record is the whole input of its trial, so a record that an
 earlier experiment of the run already ran (the pump sweep's drag and 1x-pump regions are the
