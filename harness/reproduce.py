@@ -106,6 +106,7 @@ def run_controls_of(
     experiment: Experiment,
     experiment_dir: Path,
     shared: list[tuple[Path, str]],
+    published,
     ci_only: bool = False,
     **run_args,
 ) -> list[str]:
@@ -113,12 +114,12 @@ def run_controls_of(
 
     Each is a single-experiment run in ``<experiment_dir>/controls/<name>/`` that first links
     the finished trials of ``shared`` (the experiment's own and earlier ones), so only the
-    trials the control changes are simulated.
+    trials the control changes are simulated. ``published`` holds the claims
+    (`harness.scoring.claims.load_published`).
 
     Returns:
         The names of the controls run.
     """
-    from suctionbench.harness.scoring.claims import load_published
     from suctionbench.harness.scoring.controls import (
         control_experiment,
         control_run_dir,
@@ -126,7 +127,7 @@ def run_controls_of(
     )
 
     ran = []
-    for name in run_controls(load_published(), experiment.name, ci_only=ci_only):
+    for name in run_controls(published, experiment.name, ci_only=ci_only):
         control = control_experiment(experiment, name)
         if control is None:
             continue
@@ -162,6 +163,9 @@ def reproduce(
     out_dir.mkdir(parents=True, exist_ok=True)
     start = time.perf_counter()
     experiments = {}
+    from suctionbench.harness.scoring.claims import load_published
+
+    published = load_published()
     controls: dict[str, list[str]] = {}
     acquisitions: list[tuple[Path, str]] = []
     for name in PAPER_EXPERIMENTS:
@@ -185,6 +189,7 @@ def reproduce(
             experiment,
             out_dir / name,
             [*acquisitions, (out_dir / name, experiment.content_hash())],
+            published,
             ci_only=profile == "ci",
             engines=engines,
             workers=workers,

@@ -113,14 +113,17 @@ def expected_failure_rows(report: CheckReport) -> list[CheckRow]:
     return [r for r in report.claim_rows() if r.verdict != "pass"]
 
 
-def _previous_reasons(path: Path) -> dict[str, str]:
-    """``claim@engine`` -> reason of the expected failures in an existing baseline file."""
+def _replaced_baseline(path: Path) -> dict[str, Any]:
+    """The baseline file about to be replaced, or {} when there is none (or it is unreadable)."""
     try:
         data = json.loads(path.read_text(encoding="utf-8"))
     except (OSError, ValueError):
         return {}
-    if not isinstance(data, dict):
-        return {}
+    return data if isinstance(data, dict) else {}
+
+
+def _previous_reasons(data: Mapping[str, Any]) -> dict[str, str]:
+    """``claim@engine`` -> reason of the expected failures in the replaced baseline."""
     out: dict[str, str] = {}
     for entry in data.get("expected_failures", []) or []:
         if isinstance(entry, dict) and entry.get("reason"):
@@ -176,7 +179,8 @@ def write_baseline(
     out_path = Path(path) if path is not None else baseline_path(DEFAULT_BASELINES_DIR, run.profile)
     ci_only = run.profile == "ci"
     report = score_run(run, published, ci_only=ci_only)
-    previous = _previous_reasons(out_path) if out_path.is_file() else {}
+    replaced = _replaced_baseline(out_path)
+    previous = _previous_reasons(replaced)
     given = dict(reasons or {})
     failures = []
     missing = []
@@ -226,7 +230,7 @@ def write_baseline(
         if row.discriminating is not None:
             discriminating.setdefault(row.claim, {})[row.engine] = row.discriminating
     flags = _claim_flags(report, published)
-    changes = _flag_changes(out_path, flags, verdicts, given)
+    changes = _flag_changes(replaced, flags, verdicts, given)
     body = {
         "schema_version": BASELINE_SCHEMA_VERSION,
         "profile": run.profile,
@@ -289,19 +293,13 @@ def _claim_flags(report: CheckReport, published: PublishedResults) -> dict[str, 
 
 
 def _flag_changes(
-    path: Path,
+    previous: Mapping[str, Any],
     flags: Mapping[str, Mapping[str, Any]],
     verdicts: Mapping[str, Mapping[str, str]],
     given: Mapping[str, str],
 ) -> list[dict[str, Any]]:
-    """What differs from the baseline being replaced in which claims are scored and their
-    flags, each with its reason; a change without a reason is refused."""
-    try:
-        previous = json.loads(path.read_text(encoding="utf-8"))
-    except (OSError, ValueError):
-        return []
-    if not isinstance(previous, dict):
-        return []
+    """What differs from the baseline being replaced (``previous``, {} for none) in which
+    claims are scored and their flags, each with its reason; a change without one is refused."""
     old_flags = previous.get("claims") or {}
     old_verdicts = previous.get("verdicts") or {}
     changes: list[dict[str, Any]] = []

@@ -337,31 +337,27 @@ def _control_metrics(
         try:
             control = load_run(where).experiments.get(data.name)
         except RunDirError:
-            return None, f"control {name} not run ({where})"
+            control = None
         if control is None or control.table is None:
             return None, f"control {name} not run ({where})"
-        metrics, error = _experiment_metrics(control, published)
-        return (None, error) if error else (metrics, "")
-    table = derived_table(name, data.table)
-    if table is None:
-        return None, f"control {name} changes nothing in this experiment"
-    derived = ExperimentData(data.name, data.path, data.info, table, data.params, data.engines)
-    metrics, error = _experiment_metrics(derived, published)
+    else:
+        table = derived_table(name, data.table)
+        if table is None:
+            return None, f"control {name} changes nothing in this experiment"
+        control = ExperimentData(data.name, data.path, data.info, table, data.params, data.engines)
+    metrics, error = _experiment_metrics(control, published)
     return (None, error) if error else (metrics, "")
 
 
 def _with_control(
     row: CheckRow, claim: Claim, metrics: dict[str, dict[str, Any]] | None, why: str
 ) -> CheckRow:
-    if metrics is None:
-        control = CheckRow(**{**asdict(row), "verdict": "not_run", "simulated": None})
-        note = why
-    else:
+    fields: dict[str, Any] = {"control_verdict": "not_run", "control_simulated": None}
+    if metrics is not None:
         control = score_claim(claim, row.engine, metrics.get(row.engine))
-        note = ""
-    fields = {"control_verdict": control.verdict, "control_simulated": control.simulated}
-    if note and row.verdict == "pass":
-        fields["note"] = f"{row.note}; {note}" if row.note else note
+        fields = {"control_verdict": control.verdict, "control_simulated": control.simulated}
+    elif row.verdict == "pass":
+        fields["note"] = f"{row.note}; {why}" if row.note else why
     return CheckRow(**{**asdict(row), **fields})
 
 

@@ -81,6 +81,15 @@ def test_metrics_carry_the_resolution_of_their_sampling(tmp_path):
     assert row.error == pytest.approx(5e-4 - 2e-4)
 
 
+def test_the_schema_names_every_control_and_no_other():
+    from typing import get_args
+
+    from suctionbench.harness.scoring.claims import ControlName
+    from suctionbench.harness.scoring.controls import CONTROLS
+
+    assert set(get_args(ControlName)) == set(CONTROLS)
+
+
 def test_suction_off_replaces_the_suction_slices_by_their_no_suction_twins():
     table = pvc_table("mujoco", suction_rows=4)
     control = derived_table("suction_off", table)
