@@ -385,7 +385,7 @@ def build_parser() -> argparse.ArgumentParser:
     study = sub.add_parser(
         "contact-study",
         help="the contact probe and the PVC grid with default and matched contact, and their "
-        "report (issue 13)",
+        "report",
     )
     _add_execution_args(study, contact=False)
     study.set_defaults(func=_cmd_contact_study)

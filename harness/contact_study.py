@@ -128,7 +128,7 @@ def write_study_report(out_dir: Path, profile: str | None = None, engines=None) 
     same = finding.engines_with_same_settings(list(table["engine"]), PROFILES["matched"])
     forces = sorted({float(f) for p in probes.values() for f in p["normal_force_n"]})
     lines = [
-        "# Contact finding: PVC suction gain vs the pad's resting gap (issue 13)",
+        "# Contact finding: PVC suction gain vs the pad's resting gap",
         "",
         f"Profile `{profile}`; engines {', '.join(engines or table['engine'])}. Runs: "
         + ", ".join(f"`{run_dir_name(n, s)}`" for n in (PROBE, GRID) for s in finding.SETTINGS)
