@@ -203,6 +203,28 @@ def _engines_arg(text: str) -> tuple[str, ...]:
     return engines
 
 
+def _perturbation_arg(text: str) -> int:
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a whole number >= 0, got {text!r}") from None
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"must be a whole number >= 0, got {text!r}")
+    return value
+
+
+def _add_perturbation_arg(parser) -> None:
+    parser.add_argument(
+        "--perturb",
+        type=_perturbation_arg,
+        default=0,
+        metavar="K",
+        help="perturbed member K of the sensitivity ensemble: every trial's seed is offset by "
+        "K, so each free body starts 1 um off, a run that differs only in its rounding "
+        "(results/baselines/README.md; default: 0, the nominal run)",
+    )
+
+
 def _workers_arg(text: str) -> int:
     value = int(text)
     if value < 1:
@@ -211,11 +233,13 @@ def _workers_arg(text: str) -> int:
 
 
 def _cmd_run(args) -> int:
-    from suctionbench.harness.reproduce import run_experiment, with_contact
+    from suctionbench.harness.reproduce import run_experiment, with_contact, with_perturbation
     from suctionbench.harness.runs.schema import ExperimentError, load_experiment
 
     try:
-        experiment = with_contact(load_experiment(args.file, args.profile), args.contact)
+        experiment = with_perturbation(
+            with_contact(load_experiment(args.file, args.profile), args.contact), args.perturb
+        )
     except ExperimentError as exc:
         raise BadInput(str(exc).splitlines()[0]) from None
     out = Path(args.out) if args.out else Path("results/runs") / experiment.name
@@ -244,7 +268,13 @@ def _cmd_reproduce(args) -> int:
     out = Path(args.out) if args.out else Path("results/runs") / f"reproduce-{args.profile}"
     _usable_out_dir(out)
     try:
-        return reproduce(profile=args.profile, out=out, contact=args.contact, **_execution(args))
+        return reproduce(
+            profile=args.profile,
+            out=out,
+            contact=args.contact,
+            perturbation=args.perturb,
+            **_execution(args),
+        )
     except OSError as exc:
         raise _stopped_writing(out, exc) from None
 
@@ -364,6 +394,7 @@ def build_parser() -> argparse.ArgumentParser:
     run = sub.add_parser("run", help="run one experiment file")
     run.add_argument("file")
     _add_execution_args(run)
+    _add_perturbation_arg(run)
     run.add_argument(
         "--record",
         choices=("default", "all", "failures", "none"),
@@ -380,6 +411,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     rep = sub.add_parser("reproduce", help="run every paper experiment, score, report")
     _add_execution_args(rep, REPRODUCE_ENGINES)
+    _add_perturbation_arg(rep)
     rep.set_defaults(func=_cmd_reproduce)
 
     study = sub.add_parser(

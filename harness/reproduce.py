@@ -146,6 +146,19 @@ def with_contact(experiment: Experiment, contact: str | None) -> Experiment:
     return Experiment.model_validate({**experiment.model_dump(), "contact": contact})
 
 
+def with_perturbation(experiment: Experiment, perturbation: int) -> Experiment:
+    """The experiment with every seed offset by `perturbation` (0: unchanged).
+
+    A trial whose seed is not 0 starts its free body 1 µm off (`harness.trials.perturbation`):
+    perturbation ``k`` is a run that differs from the nominal one only in its arithmetic, the
+    ensemble from which a baseline derives its tolerances (`harness.scoring.sensitivity`)."""
+    if perturbation == 0:
+        return experiment
+    data = experiment.model_dump()
+    data["sweep"] = {**data["sweep"], "seeds": [s + perturbation for s in experiment.sweep.seeds]}
+    return Experiment.model_validate(data)
+
+
 def reproduce(
     profile: str = "quick",
     engines=REPRODUCE_ENGINES,
@@ -154,11 +167,13 @@ def reproduce(
     executor="local",
     scheduler=None,
     contact: str | None = None,
+    perturbation: int = 0,
 ) -> int:
     """Every paper experiment at a profile, then the report and the claims; exit code.
 
     `contact` names a contact profile (`adapters.contact_profiles`) for every experiment; None
-    keeps each experiment's own `contact:` (the defaults unless it says otherwise)."""
+    keeps each experiment's own `contact:` (the defaults unless it says otherwise).
+    `perturbation` > 0 runs the perturbed member of that number (`with_perturbation`)."""
     out_dir = Path(out) if out else Path("results/runs") / f"reproduce-{profile}"
     out_dir.mkdir(parents=True, exist_ok=True)
     start = time.perf_counter()
@@ -170,7 +185,7 @@ def reproduce(
     acquisitions: list[tuple[Path, str]] = []
     for name in PAPER_EXPERIMENTS:
         experiment = load_experiment(EXPERIMENTS_DIR / f"{name}.yaml", profile)
-        experiment = with_contact(experiment, contact)
+        experiment = with_perturbation(with_contact(experiment, contact), perturbation)
         print(f"[{name}] {experiment.paper}", file=sys.stderr)
         if experiment.kind == "acquisition":
             share_parts(acquisitions, out_dir / name, experiment.content_hash())
@@ -203,6 +218,7 @@ def reproduce(
         "schema_version": SCHEMA_VERSION,
         "kind": "reproduce",
         "profile": profile,
+        "perturbation": perturbation,
         "engines": list(engines),
         "experiments": experiments,
         "controls": controls,

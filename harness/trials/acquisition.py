@@ -36,6 +36,7 @@ from suctionbench.harness.physics import (
 from suctionbench.harness.trials import rig
 from suctionbench.harness.trials.divergence import blew_up
 from suctionbench.harness.trials.outcome import OUTCOMES, SUCCESS, classify, palm_face, palm_gap_m
+from suctionbench.harness.trials.perturbation import perturbed
 from suctionbench.harness.trials.stepping import Stop, diverged_at, run_steps, steps_in
 
 __all__ = ["CONDITIONS", "OUTCOMES", "SUCCESS", "AcquisitionTrial", "TrialResult", "classify"]
@@ -143,7 +144,7 @@ def build_scene(trial: AcquisitionTrial) -> tuple[Scene, Any]:
     """The scene of an acquisition trial and the hand description."""
     hand = hand_spec(dict(trial.hand_args))
     obj = trial.object
-    centre = (trial.x_m, obj.half_width_m() + trial.y_m, 0.0)
+    centre = perturbed((trial.x_m, obj.half_width_m() + trial.y_m, 0.0), trial)
     body = make_body(
         "object",
         obj.shape,

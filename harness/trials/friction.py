@@ -51,6 +51,7 @@ from suctionbench.harness.physics import (
     friction_coefficient,
 )
 from suctionbench.harness.trials import rig
+from suctionbench.harness.trials.perturbation import perturbed
 from suctionbench.harness.trials.stepping import Stop, run_steps
 
 OUTCOMES = ("slid", "no_slip", "diverged")
@@ -76,7 +77,8 @@ class FrictionTrial:
         normal_force_n: total normal load N on the pad [N] (suction included, module docstring).
         ramp_rate_ns: rate of the tangential force ramp [N/s].
         timestep_s: time step [s].
-        seed: kept for the record schema; the trial draws no random numbers.
+        seed: 0 for the nominal trial; another seed starts the free body 1 µm off
+            (`harness.trials.perturbation`).
         solver: engine solver overrides, as (key, value) pairs.
         max_force_n: blocked-orifice suction F_max [N] in the `suction` medium (RSRX: 1.2 N).
         window_start_s: start of the sliding window after breakaway [s].
@@ -167,7 +169,7 @@ def build_scene(trial: FrictionTrial) -> Scene:
         "box",
         {"half_extents_m": PAD_HALF_EXTENTS_M},
         PAD_MASS_KG,
-        position_m=(0.0, 0.0, PAD_HALF_EXTENTS_M[2]),
+        position_m=perturbed((0.0, 0.0, PAD_HALF_EXTENTS_M[2]), trial, plane_normal=(0, 0, 1)),
         neutrally_buoyant=True,
     )
     return Scene(

@@ -104,6 +104,7 @@ from suctionbench.harness.physics import (
     pinch_squeeze_limit,
 )
 from suctionbench.harness.trials import rig
+from suctionbench.harness.trials.perturbation import perturbed
 from suctionbench.harness.trials.pinch_contact import PrismContact
 from suctionbench.harness.trials.stepping import Stop, run_steps, steps_in
 
@@ -197,7 +198,8 @@ class HandPinchTrial(PrismContact):
         friction_under_suction: with suction, Table I's `suction` row.
         initial_hold_s, final_hold_s: the holds [s].
         timestep_s: time step [s].
-        seed: kept for the record schema; the trial draws no random numbers.
+        seed: 0 for the nominal trial; another seed starts the free body 1 µm off
+            (`harness.trials.perturbation`).
         solver: engine solver overrides, as (key, value) pairs.
     """
 
@@ -239,7 +241,6 @@ class HandPinchTrial(PrismContact):
                 f"vertex_angle_deg must be in (0, {top:.2f}]: beyond it the fingertips reach "
                 "past the prism's apex"
             )
-
 
     def hand_args(self) -> dict[str, str]:
         """Xacro arguments of the locked hand: one rigid phalanx, the orifice where it was."""
@@ -374,7 +375,7 @@ def build_scene(trial: HandPinchTrial):
     s_apex = g.apex_distance_m(alpha)
     y_apex = s_apex * math.cos(alpha) - g.half_thickness_m * math.sin(alpha)
     apex_local = prism_vertices_2d(alpha, side)[0]
-    centre = (0.0, y_apex - apex_local[1], g.lateral_centre_m)
+    centre = perturbed((0.0, y_apex - apex_local[1], g.lateral_centre_m), trial)
     dims = {"vertex_angle_rad": alpha, "side_length_m": side, "length_m": trial.length_m}
     area = side * side * math.sin(alpha) * math.cos(alpha)
     mass = trial.density_kgm3 * area * trial.length_m

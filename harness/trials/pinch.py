@@ -91,6 +91,7 @@ from suctionbench.harness.physics import (
     pinch_squeeze_limit,
 )
 from suctionbench.harness.trials import rig
+from suctionbench.harness.trials.perturbation import perturbed
 from suctionbench.harness.trials.pinch_contact import PrismContact
 from suctionbench.harness.trials.stepping import Stop, run_steps, steps_in
 
@@ -135,7 +136,8 @@ class PinchTrial(PrismContact):
         initial_hold_s: duration of the initial hold [s].
         final_hold_s: duration of the hold at `actuator_limit_n` [s].
         timestep_s: time step [s].
-        seed: kept for the record schema; the trial draws no random numbers.
+        seed: 0 for the nominal trial; another seed starts the free body 1 µm off
+            (`harness.trials.perturbation`).
         solver: engine solver overrides, as (key, value) pairs.
     """
 
@@ -177,7 +179,6 @@ class PinchTrial(PrismContact):
                 raise ValueError(f"unknown {kind} {value!r}; valid: {', '.join(valid)}")
         if not 0.0 < self.vertex_angle_deg < 90.0:
             raise ValueError("vertex_angle_deg must be in (0, 90)")
-
 
 
 @dataclass
@@ -263,6 +264,7 @@ def build_scene(trial: PinchTrial) -> Scene:
             "length_m": trial.length_m,
         },
         trial.mass_kg,
+        position_m=perturbed((0.0, 0.0, 0.0), trial),
         quat_wxyz=(0.0, 0.0, 0.0, 1.0),
         neutrally_buoyant=True,
     )

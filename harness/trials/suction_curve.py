@@ -42,6 +42,7 @@ from suctionbench.harness.physics import (
     bernoulli_force,
 )
 from suctionbench.harness.trials import rig
+from suctionbench.harness.trials.perturbation import perturbed
 from suctionbench.harness.trials.stepping import DIVERGED, ENGINE_FAILURES
 
 OUTCOMES = ("ok", "diverged")
@@ -68,7 +69,8 @@ class SuctionCurveTrial:
         pad_width_m: fingertip width d2 [m] (not given by the paper; 16 mm).
         density_kgm3: the water's density rho (eqs. 2, 6).
         timestep_s: time step [s].
-        seed: kept for the record schema; the trial draws no random numbers.
+        seed: 0 for the nominal trial; another seed starts the free body 1 µm off
+            (`harness.trials.perturbation`).
         solver: engine solver overrides, as (key, value) pairs.
     """
 
@@ -175,7 +177,7 @@ def build_scene(trial: SuctionCurveTrial) -> Scene:
         "box",
         {"half_extents_m": PLATE_HALF_EXTENTS_M},
         PLATE_MASS_KG,
-        position_m=centre,
+        position_m=perturbed(centre, trial, plane_normal=normal),
         quat_wxyz=matrix_to_quat(rotation),
         neutrally_buoyant=True,
     )
