@@ -21,7 +21,7 @@ from __future__ import annotations
 
 import json
 import math
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any
@@ -29,10 +29,11 @@ from typing import Any
 import pandas as pd
 
 from suctionbench.harness.paths import BASELINES_DIR
+from suctionbench.harness.scoring import sensitivity
 from suctionbench.harness.scoring.claims import PublishedResults, load_published
 from suctionbench.harness.scoring.metrics import scalar_metrics
 from suctionbench.harness.scoring.rows import CheckReport, CheckRow, score_run
-from suctionbench.harness.scoring.run_data import load_run
+from suctionbench.harness.scoring.run_data import RunData, load_run
 
 __all__ = [
     "BASELINE_SCHEMA_VERSION",
@@ -54,7 +55,8 @@ __all__ = [
 
 DEFAULT_BASELINES_DIR = BASELINES_DIR
 BASELINE_SCHEMA_VERSION = 2
-"""2: with ``verdicts`` and ``expected_failures`` (1 held metrics only)."""
+"""2: with ``verdicts`` and ``expected_failures`` (1 held metrics only); an optional
+``sensitivity`` (`harness.scoring.sensitivity`) from the perturbed runs it was accepted with."""
 DEFAULT_TOLERANCE_REL = 0.01
 """Default relative tolerance of a baseline: 1 % of the accepted value."""
 DEFAULT_TOLERANCE_ABS = 1e-9
@@ -146,6 +148,7 @@ def write_baseline(
     tolerance_abs: float = DEFAULT_TOLERANCE_ABS,
     published: PublishedResults | None = None,
     reasons: Mapping[str, str] | None = None,
+    ensemble: Sequence[str | Path] = (),
 ) -> Path:
     """Accepts a run's numbers and verdicts as the new baseline of its profile.
 
@@ -162,13 +165,17 @@ def write_baseline(
         tolerance_abs: Absolute floor of the allowed change (metrics whose value is 0).
         published: The claims (default ``results/published/stuart2019.yaml``).
         reasons: One-line reasons of the expected failures.
+        ensemble: The run's perturbed members (``reproduce --perturb K``): the baseline
+            stores how far each metric and verdict moved among them
+            (`harness.scoring.sensitivity`), from which ``check`` takes its tolerances.
 
     Returns:
         The file written.
 
     Raises:
         RunDirError: The directory is not a run directory.
-        ValueError: A tolerance is negative or not finite.
+        ValueError: A tolerance is negative or not finite; a member is not a perturbed run of
+            the same profile and engines (one line).
         MissingReasonError: A failure has no reason (nothing is written).
     """
     for name, tol in (("tolerance_rel", tolerance_rel), ("tolerance_abs", tolerance_abs)):
@@ -179,6 +186,8 @@ def write_baseline(
     out_path = Path(path) if path is not None else baseline_path(DEFAULT_BASELINES_DIR, run.profile)
     ci_only = run.profile == "ci"
     report = score_run(run, published, ci_only=ci_only)
+    members = [_member(run, m) for m in ensemble]
+    member_reports = [score_run(m, published, ci_only=ci_only) for m in members]
     replaced = _replaced_baseline(out_path)
     previous = _previous_reasons(replaced)
     given = dict(reasons or {})
@@ -248,9 +257,44 @@ def write_baseline(
         "expected_failures": failures,
         "metrics": metrics,
     }
+    if members:
+        body["sensitivity"] = sensitivity.measure(
+            report, member_reports, [_describe_run(m.path) for m in members]
+        )
     out_path.parent.mkdir(parents=True, exist_ok=True)
     out_path.write_text(json.dumps(body, indent=1, sort_keys=False, allow_nan=False) + "\n")
     return out_path
+
+
+def _seeds(run: RunData) -> set[int]:
+    seeds: set[int] = set()
+    for data in run.experiments.values():
+        if data.table is not None and "seed" in data.table.columns:
+            seeds.update(int(s) for s in data.table["seed"].dropna().unique())
+    return seeds
+
+
+def _member(nominal: RunData, path: str | Path) -> RunData:
+    """A perturbed member of `nominal`'s ensemble, loaded; ValueError (one line) when it is
+    not one: another profile or engines, or trials with the nominal run's seeds."""
+    member = load_run(path)
+    if member.profile != nominal.profile:
+        raise ValueError(
+            f"{path}: profile {member.profile} is not the accepted run's {nominal.profile}"
+        )
+    for name, data in nominal.experiments.items():
+        other = member.experiments.get(name)
+        if data.table is not None and (other is None or other.table is None):
+            raise ValueError(f"{path}: has no {name}, which the accepted run has")
+        if data.table is not None and sorted(other.engines) != sorted(data.engines):
+            raise ValueError(f"{path}: {name} ran {other.engines}, the accepted run {data.engines}")
+    shared = _seeds(member) & _seeds(nominal)
+    if shared:
+        raise ValueError(
+            f"{path}: trials with seed {min(shared)} as in the accepted run: not a perturbed "
+            f"member (make one with `suctionbench reproduce --perturb K`, K >= 1)"
+        )
+    return member
 
 
 def machine_description() -> str:
@@ -446,6 +490,7 @@ def compare_verdicts(
     source = str(source)
     skip = skip or {}
     accepted = _accepted(baseline)
+    unstable = sensitivity.unstable_verdicts(baseline)
     command = accept_command(report.run.path)
     rows: list[CheckRow] = []
     for i, row in enumerate(report.rows):
@@ -453,6 +498,12 @@ def compare_verdicts(
             continue
         then = accepted.get((row.claim, row.engine))
         if then is None:
+            continue
+        seen = unstable.get((row.claim, row.engine))
+        if seen and seen.get(row.verdict, 0) > 0:
+            label = sensitivity.describe(seen)
+            known = "" if row.verdict == "pass" else (then.reason or label)
+            report.rows[i] = CheckRow(**{**asdict(row), "known": known, "unstable": label})
             continue
         if then.verdict == row.verdict:
             if row.verdict != "pass" and then.reason:
@@ -465,6 +516,8 @@ def compare_verdicts(
             )
         else:
             note = f"{then.verdict} in the accepted baseline, {row.verdict} now"
+        if seen:
+            note += f" ({sensitivity.describe(seen)}, none {row.verdict})"
         rows.append(
             _baseline_row(
                 row.experiment,
@@ -506,6 +559,8 @@ def compare_rows(
     skip = skip or {}
     command = accept_command(report.run.path)
     rows_by_key = {(r.claim, r.engine): r for r in report.claim_rows()}
+    flipping = {**sensitivity.unstable_verdicts(baseline)}
+    flipping.update(sensitivity.unstable_discrimination(baseline))
     by_id = {c.id: c for c in published.claims}
     present = {n for n, d in report.run.experiments.items() if d.table is not None}
     out: list[CheckRow] = []
@@ -547,6 +602,8 @@ def compare_rows(
                 continue
             if (current.experiment, engine) in skip or current.verdict != "pass":
                 continue  # a changed verdict has its own row
+            if (claim, engine) in flipping:
+                continue  # its control's verdict flips in the ensemble: one run cannot tell
             if current.discriminating is not True:
                 what = (
                     "holds under its control too"
@@ -658,6 +715,9 @@ def compare_baseline(
                 continue
             now = scalar_metrics(new_metrics[engine])
             for metric, raw in values.items():
+                spread_tol, spread = sensitivity.metric_tolerance(
+                    baseline, experiment, engine, metric
+                )
                 rows.append(
                     _metric_row(
                         experiment,
@@ -668,6 +728,9 @@ def compare_baseline(
                         tol_rel,
                         tol_abs,
                         source,
+                        spread_tol=spread_tol,
+                        spread=spread,
+                        runs=int(baseline.get("sensitivity", {}).get("runs", 1)),
                     )
                 )
     return rows
@@ -682,6 +745,9 @@ def _metric_row(
     tol_rel: float,
     tol_abs: float,
     source: str,
+    spread_tol: float = 0.0,
+    spread: float = 0.0,
+    runs: int = 1,
 ) -> CheckRow:
     if new is None:
         return _baseline_row(
@@ -701,5 +767,12 @@ def _metric_row(
             experiment, metric, engine, old, new, None, "pass" if same else "fail", source
         )
     allowed = max(tol_abs, tol_rel * abs(old))
+    note = ""
+    if spread_tol > allowed:
+        allowed = spread_tol
+        note = (
+            f"tolerance {sensitivity.SPREAD_FACTOR:g} x the largest deviation {spread:.3g} of "
+            f"{runs} runs 1 um apart"
+        )
     verdict = "pass" if abs(new - old) <= allowed * (1 + 1e-12) else "fail"
-    return _baseline_row(experiment, metric, engine, old, new, allowed, verdict, source)
+    return _baseline_row(experiment, metric, engine, old, new, allowed, verdict, source, note)

@@ -180,6 +180,8 @@ def _cells(r: CheckRow) -> tuple[str, ...]:
     note = f"expected failure: {r.known}" if r.status == "xfail" else r.note
     if r.status == "xfail" and r.note:
         note += f" ({r.note})"
+    if r.unstable and r.unstable not in note:
+        note = f"{r.unstable}; {note}" if note else r.unstable
     return (
         status, r.claim, r.engine, _num(r.simulated), r.expected, _num(r.error),
         _num(r.resolution) if r.resolution is not None else "", control_cell(r), flags, note,
@@ -191,8 +193,11 @@ def _summary(c: Mapping[str, int], controls: bool = False) -> str:
         text = (
             f"{c['discriminating']} held and discriminating, {c['non_discriminating']} held "
             f"under their control too, {c['pass'] - c['discriminating'] - c['non_discriminating']}"
-            f" held with the control not scored, {c['fail']} fail, {c['not_run']} not run"
+            f" held otherwise (unstable, or the control not scored), {c['fail']} fail, "
+            f"{c['not_run']} not run"
         )
+        if c["unstable"]:
+            text += f"; {c['unstable']} unstable"
     else:
         text = f"{c['pass']} pass, {c['fail']} fail, {c['not_run']} not run"
     if c["xfail"]:
@@ -327,12 +332,16 @@ def run_accept(
     reasons: Mapping[str, str] | None = None,
     stdout: TextIO | None = None,
     stderr: TextIO | None = None,
+    ensemble: Sequence[str | Path] = (),
 ) -> int:
-    """What ``suctionbench check RUN_DIR --accept`` does; returns the exit code (0 or 2)."""
+    """What ``suctionbench check RUN_DIR --accept [--ensemble RUN ...]`` does; returns the
+    exit code (0 or 2)."""
     stdout = stdout or sys.stdout
     stderr = stderr or sys.stderr
     try:
-        path = write_baseline(run_dir, baseline_file, tolerance_rel, reasons=reasons)
+        path = write_baseline(
+            run_dir, baseline_file, tolerance_rel, reasons=reasons, ensemble=ensemble
+        )
     except (RunDirError, ValueError) as exc:  # MissingReasonError is a ValueError
         print(f"suctionbench: error: {exc}", file=stderr)
         return 2
@@ -343,6 +352,18 @@ def run_accept(
         f"versions {versions or '-'}",
         file=stdout,
     )
+    sens = data.get("sensitivity")
+    if sens:
+        moved = sum(len(m) for per in sens["metric_spread"].values() for m in per.values())
+        flips = sum(len(per) for per in sens["verdicts"].values())
+        print(
+            f"  sensitivity from {sens['runs']} runs 1 um apart: {moved} metrics moved, "
+            f"{flips} claim x engine verdicts unstable",
+            file=stdout,
+        )
+        for claim, per_engine in sorted(sens["verdicts"].items()):
+            for engine, counts in sorted(per_engine.items()):
+                print(f"  unstable {claim}@{engine}: {counts}", file=stdout)
     for entry in data["expected_failures"]:  # read them: a kept reason may have gone stale
         measured = entry["simulated"]
         measured = _num(measured) if isinstance(measured, float | int) else str(measured or "-")
@@ -356,6 +377,17 @@ def run_accept(
 
 def run_from_args(args: argparse.Namespace) -> int:
     """Runs ``check`` (or ``check --accept``) from parsed `add_check_arguments` options."""
+    accept_only = {
+        "--ensemble": args.ensemble,
+        "--reason": args.reason,
+        "--reasons": args.reasons,
+        "--baseline-file": args.baseline_file,
+        "--tolerance-rel": args.tolerance_rel,
+    }
+    given = [name for name, value in accept_only.items() if value not in (None, [], ())]
+    if given and not args.accept:
+        print(f"suctionbench: error: {', '.join(given)} need --accept", file=sys.stderr)
+        return 2
     if args.accept:
         try:
             reasons = parse_reasons(args.reason, args.reasons)
@@ -363,7 +395,9 @@ def run_from_args(args: argparse.Namespace) -> int:
             print(f"suctionbench: error: {str(exc).splitlines()[0]}", file=sys.stderr)
             return 2
         tolerance = DEFAULT_TOLERANCE_REL if args.tolerance_rel is None else args.tolerance_rel
-        return run_accept(args.run_dir, args.baseline_file, tolerance, reasons)
+        return run_accept(
+            args.run_dir, args.baseline_file, tolerance, reasons, ensemble=args.ensemble
+        )
     baselines = None if args.no_baseline else DEFAULT_BASELINES_DIR
     return run_check(args.run_dir, args.json, args.ci, baselines)
 

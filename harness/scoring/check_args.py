@@ -42,6 +42,14 @@ def add_check_arguments(parser: argparse.ArgumentParser) -> None:
         metavar="FILE",
         help="with --accept: a YAML mapping CLAIM[@ENGINE]: TEXT of reasons",
     )
+    parser.add_argument(
+        "--ensemble",
+        nargs="+",
+        default=[],
+        metavar="RUN",
+        help="with --accept: the run's perturbed members (`reproduce --perturb K`); the "
+        "baseline's tolerances come from how far each number and verdict moves among them",
+    )
     parser.add_argument("--baseline-file", default=None, help="with --accept: where to write")
     parser.add_argument(
         "--tolerance-rel",

@@ -72,6 +72,9 @@ class CheckRow:
         control_verdict: The claim's verdict under its control: ``pass``, ``fail``,
             ``not_run``; "" when it has no control or the control was not scored.
         control_simulated: The metric's value under the control, or None.
+        unstable: Where the baseline's ensemble of runs 1 µm apart saw this verdict flip, its
+            pass frequency (`harness.scoring.sensitivity.describe`); "" otherwise. Any
+            verdict the ensemble gave is accepted: one run cannot tell a regression.
     """
 
     claim: str
@@ -94,6 +97,7 @@ class CheckRow:
     control: str = ""
     control_verdict: str = ""
     control_simulated: float | None = None
+    unstable: str = ""
 
     @property
     def discriminating(self) -> bool | None:
@@ -179,16 +183,19 @@ class CheckReport:
         Returns:
             ``pass``, ``fail``, ``not_run``; ``xfail`` (failed or not-run rows the baseline
             expects, counted in ``fail`` / ``not_run`` as well), ``required_fail`` (rows
-            that make ``check`` fail), and of the passes, ``discriminating`` (failed under
-            their control) and ``non_discriminating`` (held under it too).
+            that make ``check`` fail), ``unstable`` (rows whose verdict the baseline's
+            ensemble saw flip, `CheckRow.unstable`), and of the passes that are not unstable,
+            ``discriminating`` (failed under their control) and ``non_discriminating`` (held
+            under it too): an unstable pass is evidence of neither.
         """
         out = {"pass": 0, "fail": 0, "not_run": 0, "xfail": 0, "required_fail": 0}
-        out.update(discriminating=0, non_discriminating=0)
+        out.update(discriminating=0, non_discriminating=0, unstable=0)
         for r in self.rows:
             if evidence is not None and r.evidence != evidence:
                 continue
             out[r.verdict] += 1
-            if r.discriminating is not None:
+            out["unstable"] += int(bool(r.unstable))
+            if r.discriminating is not None and not r.unstable:
                 out["discriminating" if r.discriminating else "non_discriminating"] += 1
             out["xfail"] += int(r.status == "xfail")
             out["required_fail"] += int(r.blocks)

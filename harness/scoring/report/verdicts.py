@@ -25,18 +25,22 @@ def discrimination_table(report: CheckReport) -> list[str]:
     hold under it too, that fail, and that are not run."""
     engines = sorted({r.engine for r in report.claim_rows("paper_result")})
     lines = [
-        "| engine | held, discriminating | held under the control too | held, control not "
-        "scored | fail | not run |",
-        "|---|---|---|---|---|---|",
+        "| engine | held, discriminating | held under the control too | held, unstable or "
+        "control not scored | fail | not run | of all these, unstable |",
+        "|---|---|---|---|---|---|---|",
     ]
     for engine in engines:
         rows = [r for r in report.claim_rows("paper_result") if r.engine == engine]
         held = [r for r in rows if r.verdict == "pass"]
-        yes = sum(r.discriminating is True for r in held)
-        no = sum(r.discriminating is False for r in held)
+        yes = sum(r.discriminating is True and not r.unstable for r in held)
+        no = sum(r.discriminating is False and not r.unstable for r in held)
         fail = sum(r.verdict == "fail" for r in rows)
         not_run = sum(r.verdict == "not_run" for r in rows)
-        lines.append(f"| {engine} | {yes} | {no} | {len(held) - yes - no} | {fail} | {not_run} |")
+        unstable = sum(bool(r.unstable) for r in rows)
+        lines.append(
+            f"| {engine} | {yes} | {no} | {len(held) - yes - no} | {fail} | {not_run} | "
+            f"{unstable} |"
+        )
     return lines
 
 
@@ -47,6 +51,8 @@ def _headline_section(report: CheckReport) -> list[str]:
         f"**Headline: {paper['discriminating']} of {total} paper-result claim × engine rows "
         f"hold and fail under their control** ({paper['pass']} hold, of which "
         f"{paper['non_discriminating']} hold under their control too and are no evidence; "
+        f"{paper['unstable']} rows are unstable, their verdict flipping between runs 1 µm "
+        "apart, and are not counted as evidence either; "
         f"{paper['fail']} fail, {paper['not_run']} not run; {paper['xfail']} of those are "
         f"expected failures of the accepted baseline). Exit code of `suctionbench check`: "
         f"{report.exit_code}.",
@@ -72,6 +78,33 @@ def _headline_section(report: CheckReport) -> list[str]:
         "",
     ]
     return out
+
+
+def _unstable_section(report: CheckReport) -> list[str]:
+    """The claim × engine rows whose verdict the baseline's ensemble saw flip (runs whose free
+    bodies start 1 µm apart, `harness.scoring.sensitivity`): one run cannot decide them."""
+    rows = [r for r in report.claim_rows() if r.unstable]
+    if not rows:
+        return []
+    out = [
+        "## Unstable verdicts",
+        "",
+        f"{len(rows)} claim × engine verdicts flip between runs that differ only in their "
+        "rounding (every free body 1 µm off, as another machine's arithmetic would move it), "
+        "in the ensemble the accepted baseline was made from. Any verdict the ensemble gave "
+        "is accepted for them, so they are not evidence either way; their metrics stay gated "
+        "by the spread the ensemble measured.",
+        "",
+        "| claim | engine | evidence | this run | measured | how often it passes |",
+        "|---|---|---|---|---|---|",
+    ]
+    for r in rows:
+        frequency = r.unstable.removeprefix("unstable: ")
+        out.append(
+            f"| `{r.claim}` | {r.engine} | {r.evidence.replace('_', ' ')} | {r.verdict} | "
+            f"{_fmt(r.simulated)} | {frequency} |"
+        )
+    return out + [""]
 
 
 def _unit(published: PublishedResults, claim_id: str) -> str:

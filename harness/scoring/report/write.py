@@ -46,6 +46,7 @@ from suctionbench.harness.scoring.report.verdicts import (
     _claims_section,
     _headline_section,
     _known_section,
+    _unstable_section,
 )
 from suctionbench.harness.scoring.rows import CheckReport
 from suctionbench.harness.scoring.run_data import RunData, load_run
@@ -101,6 +102,7 @@ def write_report(
     lines.append("")
     lines += _headline_section(report)
     lines += _known_section(report, published)
+    lines += _unstable_section(report)
     lines += _runs_section(run, report)
     lines += _calibration_section(report, published)
     lines += _claims_section(report)

@@ -1,0 +1,99 @@
+"""Tolerances from the sensitivity ensemble: a baseline accepted with perturbed members lets a
+run move as far as the members moved (twice), accepts a verdict the members saw flip, and
+still fails what they never showed."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+from check_runs import NO_SPEED, rows_of, two_engine_table, write_single
+
+from suctionbench.harness.cli import main as cli_main
+from suctionbench.harness.scoring.check import check_run, format_table, write_baseline
+from suctionbench.harness.scoring.sensitivity import SPREAD_FACTOR
+
+GAIN = "pvc_tube_grid.suction_gain_pct"
+GAIN_METRIC = "baseline.pvc_tube_grid.suction_gain_pct"
+NO_HYDRO_METRIC = "baseline.pvc_tube_grid.area_none_m2"
+# 4 suction rows: gain 100 (20 - 15) / 15 = 33 %, inside 34 ± 20; 5 rows: 67 %, outside it.
+TOO_HIGH = {GAIN: "the perturbed member's region is one row larger (67 %)"}
+
+
+def _run(tmp_path, name, seed, suction_rows=4, no_hydro_rows=3):
+    table = two_engine_table(suction_rows=suction_rows, no_hydro_rows=no_hydro_rows)
+    return write_single(tmp_path / name, table.assign(seed=seed))
+
+
+@pytest.fixture
+def baselines(tmp_path):
+    """Nominal run (4 suction rows) accepted with two members: one the same, one a row up."""
+    nominal = _run(tmp_path, "nominal", 0)
+    members = [_run(tmp_path, "p1", 1), _run(tmp_path, "p2", 2, suction_rows=5)]
+    out = tmp_path / "baselines"
+    write_baseline(nominal, out / "default.json", reasons=NO_SPEED, ensemble=members)
+    return out
+
+
+def test_the_baseline_stores_each_metrics_largest_deviation_and_the_flipped_verdicts(baselines):
+    stored = json.loads((baselines / "default.json").read_text())["sensitivity"]
+    assert stored["runs"] == 3 and stored["perturbation_m"] == 1e-6
+    gain = stored["metric_spread"]["pvc_tube_grid"]["mujoco"]["suction_gain_pct"]
+    assert gain == pytest.approx(100 * 25 / 15 - 100 * 20 / 15)  # 33.3 points
+    assert "area_drag_m2" not in stored["metric_spread"]["pvc_tube_grid"]["mujoco"]
+    assert stored["verdicts"][GAIN]["mujoco"] == {"fail": 1, "pass": 2}
+
+
+def test_a_run_like_a_member_passes_and_its_flipped_verdict_is_labelled_unstable(
+    tmp_path, baselines
+):
+    unseen = _run(tmp_path, "p3", 3, suction_rows=5)
+    report = check_run(unseen, baselines_dir=baselines)
+    assert report.exit_code == 0, format_table(report)
+    gain = rows_of(report, GAIN)["mujoco"]
+    assert gain.verdict == "fail" and gain.status == "xfail"
+    assert gain.unstable == "unstable: passes in 2 of 3 runs 1 um apart"
+    metric = rows_of(report, GAIN_METRIC)["mujoco"]
+    assert metric.verdict == "pass"
+    assert metric.tolerance == pytest.approx(SPREAD_FACTOR * 100 * 5 / 15)
+    assert "unstable: passes in 2 of 3" in format_table(report)
+
+
+def test_without_the_ensemble_the_same_run_fails(tmp_path):
+    nominal = _run(tmp_path, "nominal", 0)
+    write_baseline(nominal, tmp_path / "b" / "default.json", reasons=NO_SPEED)
+    report = check_run(_run(tmp_path, "p3", 3, suction_rows=5), baselines_dir=tmp_path / "b")
+    assert report.exit_code == 1
+    assert rows_of(report, f"baseline.verdict.{GAIN}")["mujoco"].verdict == "fail"
+    assert rows_of(report, GAIN_METRIC)["mujoco"].verdict == "fail"
+
+
+def test_a_change_beyond_twice_the_spread_still_fails(tmp_path, baselines):
+    # 7 rows: gain 133 %, 100 points off against an allowed 2 x 33.3
+    report = check_run(_run(tmp_path, "big", 4, suction_rows=7), baselines_dir=baselines)
+    assert report.exit_code == 1
+    assert rows_of(report, GAIN_METRIC)["mujoco"].verdict == "fail"
+
+
+def test_a_metric_that_did_not_move_in_the_ensemble_keeps_the_one_percent_tolerance(
+    tmp_path, baselines
+):
+    report = check_run(_run(tmp_path, "nohydro", 5, no_hydro_rows=2), baselines_dir=baselines)
+    row = rows_of(report, NO_HYDRO_METRIC)["mujoco"]
+    assert row.verdict == "fail"
+    assert row.tolerance == pytest.approx(0.01 * row.published)
+    assert report.exit_code == 1
+
+
+def test_a_member_that_is_not_a_perturbed_run_is_refused(tmp_path):
+    nominal = _run(tmp_path, "nominal", 0)
+    again = _run(tmp_path, "again", 0)
+    with pytest.raises(ValueError, match="not a perturbed member"):
+        write_baseline(nominal, tmp_path / "b.json", reasons=NO_SPEED, ensemble=[again])
+    assert not (tmp_path / "b.json").exists()
+
+
+def test_ensemble_without_accept_is_bad_input(tmp_path, capsys):
+    nominal = _run(tmp_path, "nominal", 0)
+    assert cli_main(["check", str(nominal), "--ensemble", str(nominal)]) == 2
+    assert capsys.readouterr().err.strip() == "suctionbench: error: --ensemble need --accept"
