@@ -169,7 +169,9 @@ def reproduce(
     contact: str | None = None,
     perturbation: int = 0,
 ) -> int:
-    """Every paper experiment at a profile, then the report and the claims; exit code.
+    """Every paper experiment at a profile, then the report, the claims table (``check.txt``)
+    and a one-screen summary; the exit code is 1 when a verdict differs from the profile's
+    accepted baseline, else 0 (`harness.scoring.summary`).
 
     `contact` names a contact profile (`adapters.contact_profiles`) for every experiment; None
     keeps each experiment's own `contact:` (the defaults unless it says otherwise).
@@ -224,13 +226,17 @@ def reproduce(
         "controls": controls,
     }
     (out_dir / "run.json").write_text(json.dumps(index, indent=2) + "\n")
-    from suctionbench.harness.scoring.check import DEFAULT_BASELINES_DIR, run_check
+    from suctionbench.harness.scoring.check import DEFAULT_BASELINES_DIR, check_run, format_table
     from suctionbench.harness.scoring.report import write_report
+    from suctionbench.harness.scoring.summary import summary_text
 
     # The report compares with the profile's accepted baseline, so that its known disagreements
     # come first; the CI profile scores the ci claims, as `check --ci` does.
-    report = write_report(out_dir, baselines_dir=DEFAULT_BASELINES_DIR)
+    report_path = write_report(out_dir, baselines_dir=DEFAULT_BASELINES_DIR)
     print(f"all experiments in {time.perf_counter() - start:.0f} s", file=sys.stderr)
-    run_check(out_dir, as_json=False, ci_only=profile == "ci")
-    print(f"report: {report}")
-    return 0
+    checked = check_run(out_dir, ci_only=profile == "ci", baselines_dir=DEFAULT_BASELINES_DIR)
+    check_path = out_dir / "check.txt"
+    check_path.write_text(format_table(checked), encoding="utf-8")
+    text, code = summary_text(checked, str(report_path), str(check_path))
+    print(text, end="")
+    return code

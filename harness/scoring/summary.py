@@ -1,0 +1,86 @@
+"""The one-screen summary that ends ``reproduce``, and its exit code.
+
+``reproduce`` answers one question: did any verdict change against the profile's accepted
+baseline? It exits 1 when one did (a claim × engine whose verdict differs, a baselined row
+gone, its flags changed, a discriminating claim that no longer discriminates) and 0 otherwise.
+A metric that drifted within a verdict that held does not fail it: ``check`` reports the
+drift, and ``check --ci`` gates it. Per engine, the summary counts the paper results that hold
+and fail under their control (the evidence), those that hold otherwise, fail, are not run, and
+are unstable (`harness.scoring.sensitivity`).
+"""
+
+from __future__ import annotations
+
+from suctionbench.harness.scoring.rows import CheckReport, CheckRow
+
+__all__ = ["VERDICT_ROW_KINDS", "changed_verdicts", "summary_text"]
+
+VERDICT_ROW_KINDS = (
+    "baseline.verdict.",
+    "baseline.missing.",
+    "baseline.flags.",
+    "baseline.control.",
+)
+"""The baseline rows that say a verdict changed (the metric rows ``baseline.<experiment>.``
+say a number drifted)."""
+
+
+def changed_verdicts(report: CheckReport) -> list[CheckRow]:
+    """The failing rows that say a verdict differs from the accepted baseline's."""
+    return [r for r in report.rows if r.verdict == "fail" and r.claim.startswith(VERDICT_ROW_KINDS)]
+
+
+def _drifted(report: CheckReport) -> list[CheckRow]:
+    return [
+        r
+        for r in report.rows
+        if r.verdict == "fail"
+        and r.claim.startswith("baseline.")
+        and not r.claim.startswith(VERDICT_ROW_KINDS)
+    ]
+
+
+def summary_text(report: CheckReport, report_path: str, check_path: str) -> tuple[str, int]:
+    """``(the summary, the exit code)`` of a finished reproduce run (module docstring)."""
+    rows = report.claim_rows("paper_result")
+    engines = sorted({r.engine for r in rows})
+    header = f"{'engine':<10} {'held+discr.':>11} {'held other':>10} {'fail':>5} {'not run':>7}"
+    lines = ["", "Paper results per engine (held+discr.: holds, and fails under its control)"]
+    lines += [header + f" {'unstable':>8}", "-" * (len(header) + 9)]
+    for engine in engines:
+        mine = [r for r in rows if r.engine == engine]
+        held = [r for r in mine if r.verdict == "pass"]
+        discr = sum(r.discriminating is True and not r.unstable for r in held)
+        lines.append(
+            f"{engine:<10} {discr:>11} {len(held) - discr:>10} "
+            f"{sum(r.verdict == 'fail' for r in mine):>5} "
+            f"{sum(r.verdict == 'not_run' for r in mine):>7} "
+            f"{sum(bool(r.unstable) for r in mine):>8}"
+        )
+    lines.append("")
+    changed = changed_verdicts(report)
+    drifted = _drifted(report)
+    if report.baseline is None:
+        lines.append("no accepted baseline for this profile: verdicts not compared")
+        code = 0
+    elif changed:
+        lines.append(f"{len(changed)} verdicts changed against {report.baseline}:")
+        for r in changed[:10]:
+            lines.append(f"  {r.claim} ({r.engine}): {r.note.split(';')[0]}")
+        if len(changed) > 10:
+            lines.append(f"  ... and {len(changed) - 10} more (see {check_path})")
+        code = 1
+    else:
+        lines.append(f"every verdict as in {report.baseline}")
+        code = 0
+    for r in report.rows:
+        if r.claim == "baseline.engine_version":
+            lines.append(f"{r.engine}: {r.note.split(':')[0]}")
+    if drifted:
+        lines.append(
+            f"{len(drifted)} baseline metrics moved beyond their tolerance (not a verdict: "
+            f"`suctionbench check {report.run.path}` lists them)"
+        )
+    lines.append(f"claims table: {check_path}")
+    lines.append(f"report: {report_path}")
+    return "\n".join(lines) + "\n", code
