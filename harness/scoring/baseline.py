@@ -47,6 +47,7 @@ __all__ = [
     "compare_rows",
     "compare_verdicts",
     "machine_description",
+    "metric_row",
     "expected_failure_rows",
     "load_baseline",
     "version_mismatches",
@@ -647,8 +648,6 @@ def compare_baseline(
         experiment the run lacks gives one ``not_run`` row.
     """
     source = str(source)
-    tol_rel = float(baseline.get("tolerance_rel", DEFAULT_TOLERANCE_REL))
-    tol_abs = float(baseline.get("tolerance_abs", DEFAULT_TOLERANCE_ABS))
     accepted = baseline.get("metrics", {})
     mismatches = version_mismatches(baseline, report)
     rows: list[CheckRow] = []
@@ -714,26 +713,38 @@ def compare_baseline(
             if (experiment, engine) in mismatches:
                 continue
             now = scalar_metrics(new_metrics[engine])
-            for metric, raw in values.items():
-                spread_tol, spread = sensitivity.metric_tolerance(
-                    baseline, experiment, engine, metric
-                )
+            for metric in values:
                 rows.append(
-                    _metric_row(
-                        experiment,
-                        metric,
-                        engine,
-                        _decode(raw),
-                        now.get(metric),
-                        tol_rel,
-                        tol_abs,
-                        source,
-                        spread_tol=spread_tol,
-                        spread=spread,
-                        runs=int(baseline.get("sensitivity", {}).get("runs", 1)),
-                    )
+                    metric_row(baseline, experiment, engine, metric, now.get(metric), source)
                 )
     return rows
+
+
+def metric_row(
+    baseline: Mapping[str, Any],
+    experiment: str,
+    engine: str,
+    metric: str,
+    new: float | None,
+    source: str = "baseline",
+) -> CheckRow:
+    """One ``baseline.<experiment>.<metric>`` row: `new` against the accepted value, within
+    ``max(tolerance_abs, tolerance_rel |old|, the ensemble's spread tolerance)``."""
+    raw = baseline.get("metrics", {}).get(experiment, {}).get(engine, {}).get(metric)
+    spread_tol, spread = sensitivity.metric_tolerance(baseline, experiment, engine, metric)
+    return _metric_row(
+        experiment,
+        metric,
+        engine,
+        _decode(raw),
+        new,
+        float(baseline.get("tolerance_rel", DEFAULT_TOLERANCE_REL)),
+        float(baseline.get("tolerance_abs", DEFAULT_TOLERANCE_ABS)),
+        str(source),
+        spread_tol=spread_tol,
+        spread=spread,
+        runs=int((baseline.get("sensitivity") or {}).get("runs", 1)),
+    )
 
 
 def _metric_row(
