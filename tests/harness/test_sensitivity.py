@@ -97,3 +97,13 @@ def test_ensemble_without_accept_is_bad_input(tmp_path, capsys):
     nominal = _run(tmp_path, "nominal", 0)
     assert cli_main(["check", str(nominal), "--ensemble", str(nominal)]) == 2
     assert capsys.readouterr().err.strip() == "suctionbench: error: --ensemble need --accept"
+
+
+def test_the_report_lists_the_unstable_verdicts_with_their_pass_frequency(tmp_path, baselines):
+    from suctionbench.harness.scoring.report import write_report
+
+    unseen = _run(tmp_path, "p3", 3, suction_rows=5)
+    text = write_report(unseen, baselines_dir=baselines).read_text(encoding="utf-8")
+    section = text.split("## Unstable verdicts", 1)[1].split("\n## ", 1)[0]
+    assert f"| `{GAIN}` | mujoco | paper result | fail |" in section
+    assert "passes in 2 of 3 runs 1 um apart" in section
