@@ -1,4 +1,5 @@
-"""The `suctionbench` command line.
+"""suctionbench: underwater grasping with fingertip suction (Stuart et al. 2019) replayed in
+MuJoCo, PyBullet, DART and Klamp't, scored against the paper's results.
 
 Exit codes (DESIGN.md): 0 ok, 1 a failed grasp or failed claims, 2 bad input (one clear line,
 no traceback, nothing written), 3 engine or run failure.
@@ -73,7 +74,25 @@ def _stopped_writing(out: Path, exc: OSError) -> CannotWrite:
     )
 
 
+class _HelpFormatter(argparse.HelpFormatter):
+    """Every option's default in ``--help``, unless its help already says it (or it is off)."""
+
+    def _get_help_string(self, action):
+        text = action.help or ""
+        if (
+            not action.option_strings
+            or "default" in text
+            or action.default in (None, False, [], (), argparse.SUPPRESS)
+        ):
+            return text
+        return f"{text} (default: %(default)s)"
+
+
 class _Parser(argparse.ArgumentParser):
+    def __init__(self, *args, **kwargs):
+        kwargs.setdefault("formatter_class", _HelpFormatter)
+        super().__init__(*args, **kwargs)
+
     def error(self, message: str):  # one clear line, exit 2 (argparse's own convention too)
         self.exit(EXIT_BAD_INPUT, f"{self.prog}: error: {message}\n")
 
@@ -85,15 +104,22 @@ def _key_value(text: str) -> tuple[str, str]:
     return key.strip(), value.strip()
 
 
+def _number(text: str) -> float:
+    try:
+        return float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"must be a number, got {text!r}") from None
+
+
 def _positive(text: str) -> float:
-    value = float(text)
+    value = _number(text)
     if not (math.isfinite(value) and value > 0.0):
         raise argparse.ArgumentTypeError(f"must be a positive number, got {text!r}")
     return value
 
 
 def _finite(text: str) -> float:
-    value = float(text)
+    value = _number(text)
     if not math.isfinite(value):
         raise argparse.ArgumentTypeError(f"must be a finite number, got {text!r}")
     return value
@@ -195,6 +221,8 @@ def _cmd_schema(args) -> int:
 
 def _engines_arg(text: str) -> tuple[str, ...]:
     engines = tuple(e.strip() for e in text.split(",") if e.strip())
+    if not engines:
+        raise argparse.ArgumentTypeError(f"names no engine; valid: {', '.join(ENGINES)}")
     for engine in engines:
         if engine not in ENGINES:
             raise argparse.ArgumentTypeError(
@@ -242,6 +270,13 @@ def _cmd_run(args) -> int:
         )
     except ExperimentError as exc:
         raise BadInput(str(exc).splitlines()[0]) from None
+    if args.engines is not None:
+        absent = [e for e in args.engines if e not in experiment.engines]
+        if absent:
+            raise BadInput(
+                f"{args.file}: engines: {', '.join(absent)} not in the experiment's engines "
+                f"[{', '.join(experiment.engines)}] (--engines only narrows them)"
+            )
     out = Path(args.out) if args.out else Path("results/runs") / experiment.name
     _usable_out_dir(out)
     try:
@@ -291,23 +326,39 @@ def _cmd_contact_study(args) -> int:
 
 
 def _add_execution_args(
-    parser, default_engines: tuple[str, ...] | None = None, contact: bool = True
+    parser,
+    default_engines: tuple[str, ...] | None = None,
+    contact: bool = True,
+    default_out: str = "results/runs/<name>",
 ) -> None:
     parser.add_argument(
         "--engines",
         type=_engines_arg,
-        default=default_engines or tuple(ENGINES),
-        help=f"comma-separated engines (default: {','.join(default_engines or ('all',))})",
+        default=default_engines,
+        help="comma-separated engines (default: "
+        + (",".join(default_engines) if default_engines else "the experiment file's engines")
+        + ")",
     )
-    parser.add_argument("--profile", choices=("quick", "paper", "ci"), default="quick")
+    parser.add_argument(
+        "--profile",
+        choices=("quick", "paper", "ci"),
+        default="quick",
+        help="sampling resolution: quick (minutes, shows the pipeline), ci (the CI gate's "
+        "profile), paper (the resolution that decides a finding)",
+    )
     parser.add_argument(
         "--workers", type=_workers_arg, default=None, help="worker processes (default: all cores)"
     )
-    parser.add_argument("--executor", choices=("local", "dask"), default="local")
+    parser.add_argument(
+        "--executor",
+        choices=("local", "dask"),
+        default="local",
+        help="local processes, or a Dask cluster (--scheduler)",
+    )
     parser.add_argument(
         "--scheduler", default=None, help="Dask scheduler address (default: a LocalCluster)"
     )
-    parser.add_argument("--out", default=None, help="output directory")
+    parser.add_argument("--out", default=None, help=f"output directory (default: {default_out})")
     if not contact:
         return
     parser.add_argument(
@@ -351,7 +402,7 @@ class _VersionAction(argparse.Action):
 
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of every subcommand."""
-    parser = _Parser(prog="suctionbench", description=__doc__.splitlines()[0])
+    parser = _Parser(prog="suctionbench", description=" ".join(__doc__.split("\n\n")[0].split()))
     parser.add_argument(
         "--version", action=_VersionAction, help="print the version and each engine's version"
     )
@@ -360,7 +411,7 @@ def build_parser() -> argparse.ArgumentParser:
     hand = sub.add_parser("hand", help="the hand description")
     hand_sub = hand.add_subparsers(dest="hand_command", required=True, parser_class=_Parser)
     exp = hand_sub.add_parser("export", help="write the compiled hand (xacrodoc, no ROS)")
-    exp.add_argument("--format", choices=("urdf", "mjcf"), required=True)
+    exp.add_argument("--format", choices=("urdf", "mjcf"), required=True, help="output format")
     exp.add_argument("--out", required=True, help="output file")
     exp.add_argument(
         "--arg", action="append", type=_key_value, metavar="NAME=VALUE", help="xacro argument"
@@ -368,31 +419,46 @@ def build_parser() -> argparse.ArgumentParser:
     exp.set_defaults(func=_cmd_hand_export)
 
     trial = sub.add_parser("trial", help="run one grasp-acquisition trial (Sec. IV)")
-    trial.add_argument("--engine", choices=tuple(ENGINES), required=True)
-    trial.add_argument("--object", choices=("cylinder", "sphere"), default="cylinder")
-    trial.add_argument("--diameter-m", type=_positive, default=0.048)
-    trial.add_argument("--length-m", type=_positive, default=0.1)
-    trial.add_argument("--mass-kg", type=_positive, default=0.110)
-    trial.add_argument("--x-m", type=_finite, default=0.0)
-    trial.add_argument("--y-m", type=_finite, default=0.0)
-    trial.add_argument("--tilt-deg", type=_finite, default=0.0)
-    trial.add_argument("--pump-scale", type=_finite, default=1.0)
+    trial.add_argument("--engine", choices=tuple(ENGINES), required=True, help="physics engine")
     trial.add_argument(
-        "--condition", choices=("no_hydro", "drag", "drag_suction"), default="drag_suction"
+        "--object", choices=("cylinder", "sphere"), default="cylinder", help="object shape"
+    )
+    trial.add_argument(
+        "--diameter-m", type=_positive, default=0.048, help="object diameter [m] (Sec. IV-A)"
+    )
+    trial.add_argument("--length-m", type=_positive, default=0.1, help="cylinder length [m]")
+    trial.add_argument("--mass-kg", type=_positive, default=0.110, help="object mass [kg]")
+    trial.add_argument(
+        "--x-m", type=_finite, default=0.0, help="object start across the palm [m] (Fig. 6)"
+    )
+    trial.add_argument(
+        "--y-m", type=_finite, default=0.0, help="object start away from the palm [m] (Fig. 6)"
+    )
+    trial.add_argument(
+        "--tilt-deg", type=_finite, default=0.0, help="object tilt about x [deg] (Sec. IV-D)"
+    )
+    trial.add_argument(
+        "--pump-scale", type=_finite, default=1.0, help="factor on the pump's Q_max and F_max"
+    )
+    trial.add_argument(
+        "--condition",
+        choices=("no_hydro", "drag", "drag_suction"),
+        default="drag_suction",
+        help="water model: none, drag only, or drag and fingertip suction (Sec. IV)",
     )
     trial.add_argument("--json", action="store_true", help="print one JSON object")
     trial.add_argument("--mcap", help="record the trial to this MCAP file")
     trial.set_defaults(func=_cmd_trial)
 
     val = sub.add_parser("validate", help="check an experiment file against the schema")
-    val.add_argument("file")
+    val.add_argument("file", help="experiment YAML file")
     val.set_defaults(func=_cmd_validate)
 
     sch = sub.add_parser("schema", help="print the JSON Schema of experiment files")
     sch.set_defaults(func=_cmd_schema)
 
     run = sub.add_parser("run", help="run one experiment file")
-    run.add_argument("file")
+    run.add_argument("file", help="experiment YAML file")
     _add_execution_args(run)
     _add_perturbation_arg(run)
     run.add_argument(
@@ -410,7 +476,7 @@ def build_parser() -> argparse.ArgumentParser:
     chk.set_defaults(func=_cmd_check)
 
     rep = sub.add_parser("reproduce", help="run every paper experiment, score, report")
-    _add_execution_args(rep, REPRODUCE_ENGINES)
+    _add_execution_args(rep, REPRODUCE_ENGINES, default_out="results/runs/reproduce-<profile>")
     _add_perturbation_arg(rep)
     rep.set_defaults(func=_cmd_reproduce)
 
@@ -419,7 +485,9 @@ def build_parser() -> argparse.ArgumentParser:
         help="the contact probe and the PVC grid with default and matched contact, and their "
         "report",
     )
-    _add_execution_args(study, contact=False)
+    _add_execution_args(
+        study, tuple(ENGINES), contact=False, default_out="results/runs/contact-study-<profile>"
+    )
     study.set_defaults(func=_cmd_contact_study)
     return parser
 
