@@ -435,3 +435,14 @@ def test_empty_or_unknown_tables_give_nothing():
     new = pd.concat([grid(block(3, 3), condition=c) for c in ("drag", "drag_suction")])
     m = experiment_metrics("my_sphere_grid", new, {"grid_step_m": STEP})["mujoco"]
     assert m["suction_gain_pct"] == 0.0
+
+
+def test_engine_agreement_counts_grid_cells_only_not_the_ray_samples():
+    from check_runs import PARAMS, two_engine_table
+
+    from suctionbench.harness.scoring.metrics import disagreement
+
+    table = two_engine_table(suction_rows=4)  # grid cells plus bisection samples on two rays
+    out = disagreement("pvc_tube_grid", table, PARAMS)
+    assert {entry["label"] for entry in out["iou"]} == {"no_hydro", "drag", "drag_suction"}
+    assert all(entry["all"] == 1.0 for entry in out["iou"])  # both engines share every cell

@@ -107,3 +107,4 @@ def test_the_report_lists_the_unstable_verdicts_with_their_pass_frequency(tmp_pa
     section = text.split("## Unstable verdicts", 1)[1].split("\n## ", 1)[0]
     assert f"| `{GAIN}` | mujoco | paper result | fail |" in section
     assert "passes in 2 of 3 runs 1 um apart" in section
+

@@ -165,8 +165,8 @@ def _check_step(df: pd.DataFrame, grid_step_m: float | Sequence[float]) -> None:
             spacing = min(b - a for a, b in itertools.pairwise(values))
             if spacing < step * (1.0 - 1e-6):
                 raise ValueError(
-                    f"grid step {step!r} m is larger than the table's {column} spacing "
-                    f"{spacing!r} m"
+                    f"grid step {step:.4g} m is larger than the table's {column} spacing "
+                    f"{spacing:.4g} m"
                 )
 
 

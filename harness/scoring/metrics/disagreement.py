@@ -24,7 +24,7 @@ from suctionbench.harness.scoring.metrics.common import (
     slice_rows,
 )
 from suctionbench.harness.scoring.metrics.dispatch import experiment_metrics
-from suctionbench.harness.scoring.metrics.regions import _cell_set, region_iou
+from suctionbench.harness.scoring.metrics.regions import _cell_set, region_iou, region_table
 
 
 def _slice_label(slice_: Mapping[str, Any]) -> str:
@@ -88,6 +88,7 @@ def disagreement(
     engines = sorted(metrics) if metrics else _engines(df) if df is not None else []
     out: dict[str, Any] = {"engines": engines, "iou": [], "spread": {}}
     if df is not None and not df.empty and _looks_like_acquisition(df) and "grid_step_m" in params:
+        df = region_table(df, params)  # the grid cells as the areas count them, no ray samples
         _, mirror = _acq_setup(df, params)
         for slice_ in acquisition_slices(df):
             regions = {}
