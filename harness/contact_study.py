@@ -27,6 +27,7 @@ from suctionbench.adapters.contact_profiles import PROFILES
 from suctionbench.harness.paths import EXPERIMENTS_DIR
 from suctionbench.harness.reproduce import run_experiment, with_contact
 from suctionbench.harness.runs.schema import SCHEMA_VERSION, load_experiment
+from suctionbench.harness.runs.store import atomic_write
 from suctionbench.harness.scoring.report import contact as finding
 from suctionbench.harness.scoring.report.canvas import _DPI
 from suctionbench.harness.scoring.report.common import FIGURES_DIR
@@ -85,7 +86,8 @@ def run_study(
         "engines": list(engines),
         "runs": runs,
     }
-    (out_dir / "study.json").write_text(json.dumps(index, indent=2) + "\n")
+    text = json.dumps(index, indent=2) + "\n"
+    atomic_write(out_dir / "study.json", lambda tmp: tmp.write_text(text, encoding="utf-8"))
     report = write_study_report(out_dir, profile=profile, engines=list(engines))
     print(f"contact study in {time.perf_counter() - start:.0f} s", file=sys.stderr)
     print(f"report: {report}")

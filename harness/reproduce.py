@@ -27,6 +27,7 @@ from suctionbench.harness.paths import EXPERIMENTS_DIR
 from suctionbench.harness.runs.catalogue import PAPER_EXPERIMENTS
 from suctionbench.harness.runs.experiments import experiment_params
 from suctionbench.harness.runs.schema import SCHEMA_VERSION, Experiment, load_experiment
+from suctionbench.harness.runs.store import atomic_write
 
 
 def run_experiment(
@@ -225,7 +226,8 @@ def reproduce(
         "experiments": experiments,
         "controls": controls,
     }
-    (out_dir / "run.json").write_text(json.dumps(index, indent=2) + "\n")
+    text = json.dumps(index, indent=2) + "\n"
+    atomic_write(out_dir / "run.json", lambda tmp: tmp.write_text(text, encoding="utf-8"))
     from suctionbench.harness.scoring.check import DEFAULT_BASELINES_DIR, check_run, format_table
     from suctionbench.harness.scoring.report import write_report
     from suctionbench.harness.scoring.summary import summary_text

@@ -69,6 +69,7 @@ from foxglove.messages import (
 )
 
 from suctionbench.harness.logs.frames import FrameBuffer, scene_description
+from suctionbench.harness.runs.store import readable_mode
 from suctionbench.harness.trials.records import record_columns, record_key, to_jsonable
 
 RECORD_MODES = ("default", "all", "failures", "none")
@@ -234,6 +235,7 @@ class McapLog:
             dir=self.path.parent, prefix=f".{self.path.name}.", suffix=".tmp"
         )
         os.close(fd)
+        os.chmod(tmp, readable_mode())
         self._tmp = Path(tmp)
         # A context of its own: channels of other open logs, or of the SDK's global context,
         # never reach this file.

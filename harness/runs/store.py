@@ -79,6 +79,14 @@ def _fsync_dir(directory: Path) -> None:
             os.close(fd)
 
 
+def readable_mode() -> int:
+    """The mode a plainly created file gets under this process's umask (0644 under 022):
+    `tempfile.mkstemp` makes 0600 files, which other users of a shared result could not read."""
+    mask = os.umask(0)
+    os.umask(mask)
+    return 0o666 & ~mask
+
+
 def atomic_write(path: Path, write, suffix: str = ".tmp") -> None:
     """Write `path` atomically: `write(tmp_path)`, fsync, `os.replace`, fsync the directory.
 
@@ -90,6 +98,7 @@ def atomic_write(path: Path, write, suffix: str = ".tmp") -> None:
     fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=suffix)
     os.close(fd)
     try:
+        os.chmod(tmp, readable_mode())
         write(Path(tmp))
         with open(tmp, "rb+") as f:
             os.fsync(f.fileno())

@@ -173,3 +173,16 @@ def test_read_run_refuses_another_schema_version(tmp_path):
         read_run(tmp_path)
     with pytest.raises(FileNotFoundError, match="not a finished run"):
         read_run(tmp_path / "nothing")
+
+
+def test_an_atomic_write_is_readable_as_the_umask_says(tmp_path):
+    import os
+
+    from suctionbench.harness.runs.store import atomic_write
+
+    old = os.umask(0o022)
+    try:
+        atomic_write(tmp_path / "run.json", lambda tmp: tmp.write_text("{}"))
+    finally:
+        os.umask(old)
+    assert (tmp_path / "run.json").stat().st_mode & 0o777 == 0o644
