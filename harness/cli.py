@@ -209,7 +209,32 @@ def _cmd_validate(args) -> int:
     if problems:
         return EXIT_BAD_INPUT
     print(f"{args.file}: ok")
+    for line in _trial_counts(args.file):
+        print(line)
     return EXIT_OK
+
+
+def _trial_counts(path: str) -> list[str]:
+    """Per profile, the trials per engine: exact for a fixed sweep, the first round of an
+    adaptive one (its search adds rounds only where a region's edge or a ray needs them)."""
+    from collections import Counter
+
+    from suctionbench.harness.runs.rounds import FixedPlan, experiment_plan
+    from suctionbench.harness.runs.schema import load_experiment
+
+    lines = []
+    for profile in ("quick", "ci", "paper"):
+        plan = experiment_plan(load_experiment(path, profile))
+        counts = Counter(record.engine for record in plan.next_round({}))
+        text = ", ".join(f"{engine} {n}" for engine, n in counts.items())
+        if isinstance(plan, FixedPlan):
+            lines.append(f"  --profile {profile}: {sum(counts.values())} trials ({text})")
+        else:
+            lines.append(
+                f"  --profile {profile}: a search from {sum(counts.values())} trials ({text}), "
+                "more rounds where a region's edge or a ray needs them"
+            )
+    return lines
 
 
 def _cmd_schema(args) -> int:

@@ -82,7 +82,7 @@ def check_mutant(path: Path, out_dir: Path) -> tuple[list[str], float]:
     if code not in (0, 2):
         return [f"exit {code}, stderr {err[:500]!r}"], slowest
     if code == 0:
-        if out.strip() != f"{path}: ok" or err:
+        if out.splitlines()[:1] != [f"{path}: ok"] or err:
             problems.append(f"exit 0 but stdout {out!r}, stderr {err!r}")
         for profile in (None, *PROFILES):
             t0 = time.perf_counter()

@@ -21,7 +21,12 @@ GOOD = (EXPERIMENTS_DIR / "pvc_tube_grid.yaml").read_text()
 @pytest.mark.parametrize("path", SHIPPED, ids=lambda p: p.name)
 def test_every_shipped_experiment_validates(path, capsys):
     assert main(["validate", str(path)]) == 0
-    assert capsys.readouterr().out.strip().endswith("ok")
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[0] == f"{path}: ok"
+    assert [line.split(":")[0] for line in lines[1:]] == [
+        f"  --profile {p}" for p in ("quick", "ci", "paper")
+    ]
+    assert all(" trials" in line for line in lines[1:])  # the trial count per engine
 
 
 def test_tilted_sweep_covers_the_full_x_range_unmirrored():
