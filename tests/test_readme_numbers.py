@@ -1,0 +1,63 @@
+"""The numbers the README states about results are the committed ones."""
+
+from __future__ import annotations
+
+import json
+import re
+
+import pytest
+
+from suctionbench.harness.paths import BASELINES_DIR, REPO_DIR
+
+README = (REPO_DIR / "README.md").read_text(encoding="utf-8")
+ENGINES = {"MuJoCo": "mujoco", "PyBullet": "pybullet", "DART": "dart"}
+
+
+def _table_rows() -> dict[str, list[str]]:
+    start = README.index("<!-- generated from results/baselines/ci.json")
+    rows = {}
+    for line in README[start:].splitlines()[1:]:
+        if not line.startswith("|"):
+            if rows:
+                break
+            continue
+        cells = [c.strip() for c in line.strip("|").split("|")]
+        if cells[0] in ENGINES:
+            rows[ENGINES[cells[0]]] = cells[1:]
+    return rows
+
+
+def test_the_quick_start_is_two_commands():
+    block = README.split("## Quick start", 1)[1].split("```", 2)[1]
+    commands = [line.split("#")[0].strip() for line in block.strip().splitlines()]
+    assert commands == ["make reproduce", "make test"]
+
+
+@pytest.mark.parametrize("engine", sorted(ENGINES.values()))
+def test_the_ci_table_is_the_ci_baselines(engine):
+    baseline = json.loads((BASELINES_DIR / "ci.json").read_text(encoding="utf-8"))
+    metrics = baseline["metrics"]["pvc_tube_grid"][engine]
+    suction, drag, held = _table_rows()[engine]
+    assert suction == f"{metrics['suction_gain_pct']:.1f} %"
+    assert drag == f"{metrics['drag_gain_pct']:.1f} %"
+    discriminating = sum(
+        1
+        for claim, per_engine in baseline["discriminating"].items()
+        if per_engine.get(engine) is True and (engine, claim) not in _unstable(baseline)
+    )
+    assert int(held) == discriminating
+
+
+def _unstable(baseline) -> set[tuple[str, str]]:
+    flips = (baseline.get("sensitivity") or {}).get("verdicts", {})
+    return {(engine, claim) for claim, per in flips.items() for engine in per}
+
+
+def test_the_paper_profile_gains_are_those_of_the_contact_study():
+    sentence = README.split("At the paper's 5 mm the suction gain reads", 1)[1].split(";", 1)[0]
+    study = (REPO_DIR / "docs" / "contact_compliance.md").read_text(encoding="utf-8")
+    pairs = re.findall(r"([\d.]+) % in (MuJoCo|Klamp't|DART|PyBullet)", " ".join(sentence.split()))
+    assert len(pairs) == 4
+    for value, engine in pairs:
+        row = {"MuJoCo": "mujoco", "Klamp't": "klampt", "DART": "dart", "PyBullet": "pybullet"}
+        assert re.search(rf"\| {row[engine]} \| \+{re.escape(value)} \|", study), (engine, value)
