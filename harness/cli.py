@@ -313,6 +313,11 @@ def _cmd_run(args) -> int:
     if table is None:
         return EXIT_ENGINE
     print(f"results in {out}/trials.parquet ({len(table)} trials), run.json, log.mcap")
+    if experiment.kind == "acquisition":
+        from suctionbench.harness.scoring.run_summary import acquisition_summary
+
+        for line in acquisition_summary(out):
+            print(line)
     return EXIT_OK
 
 

@@ -88,9 +88,36 @@ def _draw_outcomes(ax, rows: pd.DataFrame, mirror: bool, step: tuple[float, floa
     ax.set_aspect("equal")
 
 
+_LEGEND = (
+    "blue power, red two-finger, orange pinch, brown unsettled, grey pushed, white missed;\n"
+    "light blue / near-white: not sampled by the search, inside / outside its neighbours"
+)
+
+
 def _fig07(run: RunData, report: CheckReport) -> tuple[Figure, str]:
-    df = _table(run, "pvc_tube_grid")
-    params = _params(run, "pvc_tube_grid")
+    return draw_regions(
+        run,
+        report,
+        "pvc_tube_grid",
+        "Fig. 7: PVC tube grid outcomes",
+        "paper +34 % (Sec. IV-A)",
+        rays_deg=(12.0, 30.0),
+    )
+
+
+def draw_regions(
+    run: RunData,
+    report: CheckReport,
+    name: str,
+    title: str,
+    paper_gain: str = "",
+    rays_deg: tuple[float, ...] = (),
+) -> tuple[Figure, str]:
+    """The outcome of every grid cell of acquisition experiment `name`, one panel per engine
+    and condition, with each panel's area, the rays `rays_deg` and the bisection samples;
+    the title gives the suction gain per engine beside `paper_gain`."""
+    df = _table(run, name)
+    params = _params(run, name)
     step = _grid_step(params)
     rays = ray_rows(df) if df is not None else None
     if df is not None and step is not None:
@@ -100,9 +127,7 @@ def _fig07(run: RunData, report: CheckReport) -> tuple[Figure, str]:
         ax = fig.add_subplot()
         _not_run(ax, "not run" if df is None else "not run: grid step unknown")
         ax.set_axis_off()
-        fig.suptitle(
-            "Fig. 7: PVC tube grasp regions (paper: suction +34 %, Sec. IV-A)", fontsize=10
-        )
+        fig.suptitle(f"{title}: not run", fontsize=10)
         return fig, "not run"
     mirror = bool(params.get("mirror_x", False))
     engines = _engines_of(df)
@@ -112,7 +137,7 @@ def _fig07(run: RunData, report: CheckReport) -> tuple[Figure, str]:
     fig = _new_figure(
         3.3 * max(len(conditions), 1) + 1.0, (3.0 * aspect + 0.9) * len(engines) + 1.1
     )
-    metrics = report.metrics.get("pvc_tube_grid", {})
+    metrics = report.metrics.get(name, {})
     reach = 100 * max(float(df["x_m"].abs().max()), float(df["y_m"].max()), 1e-3) * 1.05
     for i, engine in enumerate(engines):
         for j, condition in enumerate(conditions):
@@ -131,7 +156,7 @@ def _fig07(run: RunData, report: CheckReport) -> tuple[Figure, str]:
                     ax.scatter(x[held], y[held], s=6, c="k", zorder=3)
                     ax.scatter(x[~held], y[~held], s=6, facecolors="none", edgecolors="k",
                                linewidths=0.5, zorder=3)  # fmt: skip
-            for angle in (12.0, 30.0):
+            for angle in rays_deg:
                 a = math.radians(angle)
                 for sign in (1, -1) if mirror else (1,):
                     ax.plot(
@@ -143,9 +168,17 @@ def _fig07(run: RunData, report: CheckReport) -> tuple[Figure, str]:
                     )
             key = {"no_hydro": "area_none_m2"}.get(condition, f"area_{condition}_m2")
             area = metrics.get(engine, {}).get(key)
+            cut = any(
+                k.startswith(f"region_truncated{{condition={condition},") and v
+                for k, v in metrics.get(engine, {}).items()
+            )
+            area_text = (
+                "area: the region touches the grid's edge"
+                if area is None and cut
+                else f"area {_fmt(None if area is None else area * 1e4, 3)} cm²"
+            )
             ax.set_title(
-                f"{engine}: {_CONDITION_LABELS.get(condition, condition)}\n"
-                f"area {_fmt(None if area is None else area * 1e4, 3)} cm²",
+                f"{engine}: {_CONDITION_LABELS.get(condition, condition)}\n{area_text}",
                 fontsize=8,
             )
             ax.tick_params(labelsize=7)
@@ -156,13 +189,13 @@ def _fig07(run: RunData, report: CheckReport) -> tuple[Figure, str]:
     gains = ", ".join(
         f"{e} {_fmt(metrics.get(e, {}).get('suction_gain_pct'), 3)} %" for e in engines
     )
+    rays = f", {' and '.join(f'{a:g}°' for a in rays_deg)} rays" if rays_deg else ""
+    paper = f"{paper_gain}; " if paper_gain else ""
     fig.suptitle(
-        "Fig. 7: PVC tube grid outcomes (blue power, red two-finger, orange pinch, brown "
-        "unsettled, grey pushed, white missed), 12° and 30° rays\nsuction gain: paper +34 % "
-        f"(Sec. IV-A); {gains}",
-        fontsize=9,
+        f"{title}{rays}\n{_LEGEND}\nsuction gain: {paper}{gains}",
+        fontsize=8,
     )
-    fig.subplots_adjust(top=1.0 - 0.9 / fig.get_figheight(), hspace=0.6)
+    fig.subplots_adjust(top=1.0 - 1.3 / fig.get_figheight(), hspace=0.6)
     return fig, ""
 
 
