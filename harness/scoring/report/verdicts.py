@@ -44,6 +44,23 @@ def discrimination_table(report: CheckReport) -> list[str]:
     return lines
 
 
+def _pvc_gain_line(report: CheckReport) -> list[str]:
+    """The paper's central number, the PVC tube's suction gain (34 %, Sec. IV-A), per engine,
+    and the figure it is read from."""
+    metrics = report.metrics.get("pvc_tube_grid")
+    if not metrics:
+        return []
+    gains = ", ".join(
+        f"{engine} {_fmt(m.get('suction_gain_pct'))} %" for engine, m in sorted(metrics.items())
+    )
+    return [
+        f"PVC tube suction gain (paper: 34 %, Sec. IV-A): {gains}.",
+        "",
+        "![Fig. 7 redrawn](figures/fig07_pvc_grid.png)",
+        "",
+    ]
+
+
 def _headline_section(report: CheckReport) -> list[str]:
     paper = report.counts("paper_result")
     total = len(report.claim_rows("paper_result"))
@@ -65,6 +82,7 @@ def _headline_section(report: CheckReport) -> list[str]:
         "",
         *discrimination_table(report),
         "",
+        *_pvc_gain_line(report),
         "Only paper results count here: what the paper found and the harness reproduces by "
         "simulation. Model inputs (numbers the harness takes from the paper) and engine "
         "fidelity (an engine honouring an input the harness sets) are checks of the harness "
