@@ -17,9 +17,14 @@ from suctionbench.adapters import ENGINES, engine_version
 REPO = Path(__file__).resolve().parents[1]
 
 # Lower index = lower layer; a module may import its own layer and the ones below it. `base` is
-# harness/paths.py; `top` is the CLI and reproduce.py.
+# harness/paths.py, _text.py (words for messages) and _files.py; `top` is the CLI and
+# reproduce.py.
 LAYERS = ("base", "physics", "model", "adapters", "trials", "logs", "runs", "scoring", "top")
-BASE_MODULES = {"suctionbench.harness.paths"}
+BASE_MODULES = {
+    "suctionbench.harness.paths",
+    "suctionbench.harness._text",
+    "suctionbench.harness._files",
+}
 
 
 def test_import_packages_live_under_the_suctionbench_namespace():

@@ -68,8 +68,8 @@ from foxglove.messages import (
     Vector3,
 )
 
+from suctionbench.harness._files import readable_mode
 from suctionbench.harness.logs.frames import FrameBuffer, scene_description
-from suctionbench.harness.runs.store import readable_mode
 from suctionbench.harness.trials.records import record_columns, record_key, to_jsonable
 
 RECORD_MODES = ("default", "all", "failures", "none")

@@ -12,6 +12,8 @@ from __future__ import annotations
 
 from typing import Any
 
+from suctionbench.harness._text import an as _an
+
 METADATA = frozenset({"schema_version", "name", "description", "paper", "claims", "tags"})
 """Fields that describe an experiment and reach no trial (`profiles` is an overlay of the
 others, validated with them; `kind` selects which trials there are)."""
@@ -200,7 +202,7 @@ def mirror_problems(experiment: Any) -> list[tuple[str, str]]:
         return [
             (
                 "sweep.grid.mirror_x",
-                f"a {shape} is not symmetric under the hand's half turn about y: "
+                f"{_an(shape)} is not symmetric under the hand's half turn about y: "
                 "sweep the full x range, mirror_x: false",
             )
         ]

@@ -18,6 +18,7 @@ from typing import Annotated, Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from suctionbench.adapters import ENGINES
+from suctionbench.harness._text import an as _an
 from suctionbench.harness.runs.catalogue import published_claim_ids
 from suctionbench.harness.runs.yaml_input import ExperimentError, format_problem, read_document
 
@@ -252,12 +253,12 @@ class ObjectSpec(_Strict):
         }[self.shape]
         missing = [k for k in need if getattr(self, k) is None]
         if missing:
-            raise ValueError(f"a {self.shape} needs {', '.join(missing)}")
+            raise ValueError(f"{_an(self.shape)} needs {', '.join(missing)}")
         dims = ("diameter_m", "length_m", "size_m", "side_length_m")
         optional = ("side_length_m",) if self.shape == "prism" else ()  # the rig decides
         extra = [k for k in dims if k not in need + optional and getattr(self, k) is not None]
         if extra:
-            raise ValueError(f"a {self.shape} takes no {', '.join(extra)} (it would be ignored)")
+            raise ValueError(f"{_an(self.shape)} takes no {', '.join(extra)} (it would be ignored)")
         if self.size_m is not None and len(self.size_m) != 3:
             raise ValueError("size_m needs three edge lengths")
         return self
@@ -414,7 +415,7 @@ class Experiment(_Strict):
                         f"for {engine}): write one experiment per setting (or use --contact)"
                     )
         if self.kind in ("acquisition", "pinch") and not self.conditions:
-            raise ValueError(f"a {self.kind} experiment needs at least one condition")
+            raise ValueError(f"{_an(self.kind)} experiment needs at least one condition")
         self._expandable()
         return self
 

@@ -39,6 +39,7 @@ from typing import Any
 import pyarrow as pa
 import pyarrow.parquet as pq
 
+from suctionbench.harness._files import readable_mode
 from suctionbench.harness.paths import REPO_DIR
 from suctionbench.harness.runs.crashpoints import crash_point
 from suctionbench.harness.trials.records import (
@@ -77,14 +78,6 @@ def _fsync_dir(directory: Path) -> None:
             os.fsync(fd)
         finally:
             os.close(fd)
-
-
-def readable_mode() -> int:
-    """The mode a plainly created file gets under this process's umask (0644 under 022):
-    `tempfile.mkstemp` makes 0600 files, which other users of a shared result could not read."""
-    mask = os.umask(0)
-    os.umask(mask)
-    return 0o666 & ~mask
 
 
 def atomic_write(path: Path, write, suffix: str = ".tmp") -> None:

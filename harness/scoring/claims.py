@@ -62,6 +62,7 @@ from typing import Annotated, Literal
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, StringConstraints, model_validator
 
+from suctionbench.harness._text import an as _an
 from suctionbench.harness.paths import PUBLISHED_PATH
 from suctionbench.harness.runs.catalogue import EXPERIMENT_NAMES, ExperimentName
 from suctionbench.harness.scoring.vocabulary import METRICS
@@ -225,10 +226,10 @@ class Claim(BaseModel):
         needed, forbidden = _KIND_FIELDS[self.kind]
         missing = sorted(f for f in needed if getattr(self, f) is None)
         if missing:
-            raise ValueError(f"a {self.kind} claim needs {', '.join(missing)}")
+            raise ValueError(f"{_an(self.kind)} claim needs {', '.join(missing)}")
         extra = sorted(f for f in forbidden if getattr(self, f) is not None)
         if extra:
-            raise ValueError(f"a {self.kind} claim must not set {', '.join(extra)}")
+            raise ValueError(f"{_an(self.kind)} claim must not set {', '.join(extra)}")
         if self.other_metric is not None:
             if self.other_metric not in vocabulary:
                 raise ValueError(
