@@ -11,7 +11,7 @@ suction gain in percentage points (the engine's, on both of its rows).
 
 `--json` prints ``{"results": [{"engine", "condition", "trials_dense", "trials_adaptive",
 "trial_ratio", "area_dense_m2", "area_adaptive_m2", "area_error_rel", "gain_error_pct",
-...}, ...]}``. Target (issue 12): ``trial_ratio <= 0.3``, ``|area_error_rel| <= 0.02`` and
+...}, ...]}``. Target: ``trial_ratio <= 0.3``, ``|area_error_rel| <= 0.02`` and
 ``|gain_error_pct| <= 2`` in every engine.
 
 The search's trials inside the dense grid are the dense grid's own records (the same key):

@@ -3,7 +3,7 @@
     .venv/bin/python bench/parallel_scaling.py [--json] [--experiment pvc_tube_grid]
         [--profile quick] [--engines mujoco]
 
-Each pass runs into a fresh temporary directory (nothing resumed). Target (issue 4): 2 workers
+Each pass runs into a fresh temporary directory (nothing resumed). Target: 2 workers
 at least 1.8x the rate of 1 on 2 cores. The two tables are compared too: they must be equal.
 """
 

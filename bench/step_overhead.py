@@ -9,11 +9,11 @@ trajectory). Reported: microseconds per step and their ratio.
 
     .venv/bin/python bench/step_overhead.py [--json] [--engines mujoco,pybullet,dart,klampt]
 
-Targets (issue 12): ratio <= 1.5 for MuJoCo, <= 1.35 for PyBullet and DART (issue 3 had 2.0 and
-1.5), DART measured on its default Dantzig solver as the issue did. A second DART row,
+Targets: ratio <= 1.5 for MuJoCo, <= 1.35 for PyBullet and DART (an earlier aim was 2.0 and
+1.5), DART measured on its default Dantzig solver. A second DART row,
 `dart (nsgs)`, steps it on NSGS, as the four acquisition experiments run their grasp trials
 (`docs/faithful_acquisition.md`, sec. 6): there the engine's step dwarfs the same hooks.
-Klamp't (issue 11) has no target: its step in contact costs 1-4 ms, so the harness's share is
+Klamp't has no target: its step in contact costs 1-4 ms, so the harness's share is
 small. The hooks read the engine once per step (`read_state`) and do their per-finger and
 per-orifice arithmetic in plain floats; the forces are those of the array code to the bit
 (`tests/harness/test_step_identity.py`). On a shared machine the ratio moves with the load

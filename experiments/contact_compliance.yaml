@@ -1,7 +1,7 @@
 schema_version: 1
 name: contact_compliance
 description: >
-  The contact probe (issue 13): the fingertip pad pressed on a flat plate and on the 48 mm PVC
+  The contact probe: the fingertip pad pressed on a flat plate and on the 48 mm PVC
   tube with a set normal force in each engine; the resting gap at the orifice, the penetration,
   the contact stiffness and eq. 5's suction at that gap. A diagnostic of the engines' contact
   models (docs/contact_compliance.md), not a result of the paper: no claims.

@@ -1,4 +1,4 @@
-"""`suctionbench contact-study`: the contact finding of issue 13 in a report.
+"""`suctionbench contact-study`: the contact finding in a report.
 
 Runs, each into its own run directory under ``--out`` and resuming as `reproduce` does (the
 same command again skips the trials already done):

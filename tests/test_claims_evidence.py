@@ -130,7 +130,7 @@ def test_flags_switched_off_when_failing_are_restored(published: PublishedResult
     for claim_id in SWITCHED_OFF_WHEN_FAILING:
         claim = published.by_id(claim_id)
         assert claim.ci and claim.required, claim_id
-        assert claim.note and "CI restored" in claim.note, claim_id
+        assert claim.note and "Scored in CI" in claim.note, claim_id
 
 
 def ci_gate_problems(published: PublishedResults, ci_baseline: Mapping[str, Any]) -> list[str]:

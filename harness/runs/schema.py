@@ -37,7 +37,7 @@ MAX_RANGE_POINTS = 10_000
 """The most points of one `Range` (the paper's 5 mm grid has 29 x 25)."""
 MAX_TRIALS = 120_000
 """The most trials one experiment may expand to, at any profile (the largest paper profile,
-`pump_sweep`, has 60480 on issue 9's widened grid in four engines), checked before anything is
+`pump_sweep`, has 60480 on its widened grid in four engines), checked before anything is
 expanded: about twice the largest shipped sweep, so a typo that multiplies a sweep (a 1 mm step,
 fifty seeds) is refused, while `run` still reaches its first trial within about a second."""
 ACQUISITION_SHAPES = ("cylinder", "sphere", "box")
@@ -496,7 +496,7 @@ class Experiment(_Strict):
             data["sweep"].pop("rays", None)
         if data["sweep"].get("grid") is not None and data["sweep"]["grid"].get("refine") is None:
             data["sweep"]["grid"].pop("refine", None)
-        # So do the contact options (issue 13) when unused.
+        # So do the contact options when unused.
         for key in ("solver", "normal_force_n", "surfaces"):
             if data["sweep"].get(key) is None:
                 data["sweep"].pop(key, None)

@@ -1,6 +1,6 @@
 """Contact probe: the fingertip pad pressed on a plate or on the 48 mm tube with a set force.
 
-A diagnostic of each engine's contact compliance (issue 13), not a result of the paper. Where
+A diagnostic of each engine's contact compliance, not a result of the paper. Where
 the pad rests decides the gap of eq. (5) (Stuart et al., T-RO 2019, Sec. III-B, Fig. 4): with
 the orifice sealed (gap <= 0) the suction is the blocked F_max, at 0.2 mm it is already lower,
 so a contact that rests a fraction of a millimetre off, or in, the surface changes the suction

@@ -183,9 +183,8 @@ claims:
       Calibration target. The hand model's one fitted parameter, a common scale on the three
       spring preloads (hand_description/mechanics.yaml), was chosen on this claim with
       scripts/calibrate.py, the same value for every engine; so this claim is calibration, not
-      agreement. All other claims are held-out validation. CI restored (issue 10): the flag was
-      switched off in commit 1ddb681 when the claim failed at the CI grid, which is no reason to
-      stop scoring it. At the CI profile's 4 cm grid a mirrored cell pair (32 cm²) is 13 % or
+      agreement. All other claims are held-out validation. Scored in CI. At the CI
+      profile's 4 cm grid a mirrored cell pair (32 cm²) is 13 % or
       more of a region, so the CI verdict is coarse; a CI failure is recorded in
       results/baselines/ci.json as an expected failure with its number, and the quick and paper
       profiles score it on finer grids.
@@ -209,7 +208,7 @@ claims:
       it carries it in.
     note: >-
       100 (A_drag / A_no_hydrodynamics − 1). The paper gives no size for this effect, so a
-      coarse grid may not resolve it. Scored in CI (issue 10): every paper result of an
+      coarse grid may not resolve it. Scored in CI: every paper result of an
       acquisition experiment is scored at the CI profile, so that CI shows what it decides and
       what it does not.
 
@@ -233,7 +232,7 @@ claims:
       the run too if the engine's suction never pulls the tube into the hand (a pad that does
       not seal, a force that does not reach the object).
     note: >-
-      Strict (issue 10): the paper says suction increases the region, so equal areas (a 0 %
+      Strict: the paper says suction increases the region, so equal areas (a 0 %
       gain) fail; the claim was '>=' until then. The id keeps its old name, which
       experiments/pvc_tube_grid.yaml and earlier runs refer to.
 
@@ -312,9 +311,9 @@ claims:
     note: >-
       Reach of the region along the 12° ray, bisected to 2 mm (sweep.rays), with drag +
       suction vs drag only. Strict: suction must extend the reach by at least one bisection
-      step, the effect the paper probed along the rays. Required since the reach is bisected
-      (issue 10, part 3): it was not while it was read from the CI grid's cells on the ray, 4 cm
-      apart, a resolution that cannot decide suction's effect; 2 mm can, at every profile.
+      step, the effect the paper probed along the rays. Required: the reach is bisected to
+      2 mm at every profile, which decides
+      suction's effect; the CI grid's cells on the ray, 4 cm apart, could not.
 
   - id: pvc_tube_grid.ray_30deg_suction_reach
     experiment: pvc_tube_grid
@@ -336,9 +335,9 @@ claims:
     note: >-
       Reach of the region along the 30° ray, bisected to 2 mm (sweep.rays), with drag +
       suction vs drag only. Strict: suction must extend the reach by at least one bisection
-      step, the effect the paper probed along the rays. Required since the reach is bisected
-      (issue 10, part 3): it was not while it was read from the CI grid's cells on the ray, 4 cm
-      apart, a resolution that cannot decide suction's effect; 2 mm can, at every profile.
+      step, the effect the paper probed along the rays. Required: the reach is bisected to
+      2 mm at every profile, which decides
+      suction's effect; the CI grid's cells on the ray, 4 cm apart, could not.
 
   - id: pvc_tube_grid.ray_12deg_drag_reach
     experiment: pvc_tube_grid
@@ -412,8 +411,8 @@ claims:
       mattering, and is not discriminating). The run fails if a heavier cylinder is acquired
       from more places.
     note: >-
-      The simulated value is the largest successive area increase as mass grows. Scored in CI
-      (issue 10): every paper result of an acquisition experiment is scored at the CI profile,
+      The simulated value is the largest successive area increase as mass grows. Scored in
+      CI: every paper result of an acquisition experiment is scored at the CI profile,
       so that CI shows what it decides and what it does not. The CI sweep has two masses (0.1
       and 10 kg): one step.
 
@@ -436,7 +435,7 @@ claims:
       As area_no_suction_vs_mass, with suction: reversed, a shrinking region grows and the
       claim fails unless nothing changed with mass.
     note: >-
-      Scored in CI (issue 10): every paper result of an acquisition experiment is scored at the
+      Scored in CI: every paper result of an acquisition experiment is scored at the
       CI profile, so that CI shows what it decides and what it does not. The CI sweep has two
       masses (0.1 and 10 kg): one step.
 
@@ -466,7 +465,7 @@ claims:
       within one cell's gain holds either way and is not discriminating.
     note: >-
       Not required. The gain is noisy at intermediate masses, and the pump sweep finds those
-      masses the most sensitive. Scored in CI (issue 10): every paper result of an acquisition
+      masses the most sensitive. Scored in CI: every paper result of an acquisition
       experiment is scored at the CI profile, so that CI shows what it decides and what it does
       not. The CI sweep has two masses (0.1 and 10 kg): one step.
 
@@ -493,8 +492,7 @@ claims:
       change band; if it stays within it, the grid cannot tell suction from none at 10 kg and
       the pass is not evidence. The run fails if the RSRX pump already moves a 10 kg cylinder.
     note: >-
-      CI restored (issue 10): the flag was switched off in commit c4e91d4 when the claim failed
-      at the CI grid, which is no reason to stop scoring it. At the CI profile's 4 cm grid a
+      Scored in CI. At the CI profile's 4 cm grid a
       mirrored cell pair (32 cm²) is 13 % or more of a region, so the CI verdict is coarse; a CI
       failure is recorded in results/baselines/ci.json as an expected failure with its number,
       and the quick and paper profiles score it on finer grids.
@@ -521,7 +519,7 @@ claims:
       does not, the claim holds whatever suction does. The run fails if the RSRX pump moves
       the heavy cylinders.
     note: >-
-      The maximum gain over swept masses > 2 kg. Scored in CI (issue 10): every paper result of
+      The maximum gain over swept masses > 2 kg. Scored in CI: every paper result of
       an acquisition experiment is scored at the CI profile, so that CI shows what it decides
       and what it does not. The CI sweep has only 10 kg above 2 kg, so at CI this is the 10 kg
       gain on the 4 cm grid; the masses near 2 kg are scored at the quick and paper profiles.
@@ -545,7 +543,7 @@ claims:
       Suction off gives 0 % at 1 kg. The run fails unless the 1 kg region grows by at least 10
       % plus one cell's gain.
     note: >-
-      Scored in CI (issue 10): every paper result of an acquisition experiment is scored at the
+      Scored in CI: every paper result of an acquisition experiment is scored at the
       CI profile, so that CI shows what it decides and what it does not. The CI sweep has no 1
       kg mass (0.1 and 10 kg only), so the CI row is not run and the baseline records that as an
       expected failure: CI does not decide this claim.
@@ -571,8 +569,7 @@ claims:
       Suction off gives 0 % below 1 kg. The run fails unless every light mass gains at least
       10 % plus one cell's gain.
     note: >-
-      CI restored (issue 10): the flag was switched off in commit 1ddb681 when the claim failed
-      at the CI grid, which is no reason to stop scoring it. At the CI profile's 4 cm grid a
+      Scored in CI. At the CI profile's 4 cm grid a
       mirrored cell pair (32 cm²) is 13 % or more of a region, so the CI verdict is coarse; a CI
       failure is recorded in results/baselines/ci.json as an expected failure with its number,
       and the quick and paper profiles score it on finer grids.
@@ -600,7 +597,7 @@ claims:
       The run fails if the lighter cylinder is acquired from more or fewer places than the 100
       g one by over 10 %.
     note: >-
-      Ratio of the no-suction region areas at 50 g and 100 g. Scored in CI (issue 10): every
+      Ratio of the no-suction region areas at 50 g and 100 g. Scored in CI: every
       paper result of an acquisition experiment is scored at the CI profile, so that CI shows
       what it decides and what it does not. The CI sweep has no 50 g mass, so the CI row is not
       run and the baseline records that as an expected failure: CI does not decide this claim.
@@ -626,7 +623,7 @@ claims:
     note: >-
       gain(50 g) − gain(100 g). Not required: it is a difference of two grid-count ratios, and
       the paper warns that flows induced by finger motion, which it does not model, matter most
-      for light objects. Scored in CI (issue 10): every paper result of an acquisition
+      for light objects. Scored in CI: every paper result of an acquisition
       experiment is scored at the CI profile, so that CI shows what it decides and what it does
       not. The CI sweep has no 50 g mass, so the CI row is not run.
 
@@ -693,9 +690,8 @@ claims:
       cell's gain.
     note: >-
       The simulated value is the smallest successive step of the mass-averaged gain as the pump
-      scale grows. The CI sweep has one mass (1 kg) and the scales 1 and 5. CI restored (issue
-      10): the flag was switched off in commit 1ddb681 when the claim failed at the CI grid,
-      which is no reason to stop scoring it. At the CI profile's 4 cm grid a mirrored cell pair
+      scale grows. The CI sweep has one mass (1 kg) and the scales 1 and 5. Scored in CI.
+      At the CI profile's 4 cm grid a mirrored cell pair
       (32 cm²) is 13 % or more of a region, so the CI verdict is coarse; a CI failure is
       recorded in results/baselines/ci.json as an expected failure with its number, and the
       quick and paper profiles score it on finer grids.
@@ -722,7 +718,7 @@ claims:
       mass (r² above 0.9).
     note: >-
       Sensitivity = d(gain)/d(pump scale) per mass (least squares over scales). Not required:
-      this project, not the paper, defines the nonlinearity measure. Scored in CI (issue 10):
+      this project, not the paper, defines the nonlinearity measure. Scored in CI:
       every paper result of an acquisition experiment is scored at the CI profile, so that CI
       shows what it decides and what it does not. The CI sweep has one mass (1 kg), so the CI
       row is not run.
@@ -747,7 +743,7 @@ claims:
       respond most to the pump.
     note: >-
       The mass with the largest sensitivity d(gain)/d(pump scale). The swept masses must include
-      points inside [0.5, 2] kg and on both sides of it. Scored in CI (issue 10): every paper
+      points inside [0.5, 2] kg and on both sides of it. Scored in CI: every paper
       result of an acquisition experiment is scored at the CI profile, so that CI shows what it
       decides and what it does not. The CI sweep has one mass (1 kg), so the CI row is not run
       and the baseline records that as an expected failure: CI does not decide this claim.
@@ -770,7 +766,7 @@ claims:
       kg region by more than one cell pair.
     note: >-
       Gain at 10 kg with the largest pump scale in the sweep. Not required: the paper gives no
-      Fig. 10 scale at which this appears. Scored in CI (issue 10): every paper result of an
+      Fig. 10 scale at which this appears. Scored in CI: every paper result of an
       acquisition experiment is scored at the CI profile, so that CI shows what it decides and
       what it does not. The CI sweep has no 10 kg mass, so the CI row is not run.
 
@@ -792,8 +788,7 @@ claims:
       Suction off gives 0 %. The run fails unless suction enlarges the aligned region by more
       than one cell pair.
     note: >-
-      CI restored (issue 10): the flag was switched off in commit 1ddb681 when the claim failed
-      at the CI grid, which is no reason to stop scoring it. At the CI profile's 4 cm grid a
+      Scored in CI. At the CI profile's 4 cm grid a
       mirrored cell pair (32 cm²) is 13 % or more of a region, so the CI verdict is coarse; a CI
       failure is recorded in results/baselines/ci.json as an expected failure with its number,
       and the quick and paper profiles score it on finer grids.
@@ -816,7 +811,7 @@ claims:
       than one cell pair.
     note: >-
       The tilted gain is smaller than the aligned one, so a coarse grid may not resolve it.
-      Scored in CI (issue 10): every paper result of an acquisition experiment is scored at the
+      Scored in CI: every paper result of an acquisition experiment is scored at the
       CI profile, so that CI shows what it decides and what it does not.
 
   - id: tilt_5deg.gain_reduced_by_tilt
@@ -838,8 +833,8 @@ claims:
       ordering fails. The run fails unless the tilt lowers the gain by more than one cell's
       gain.
     note: >-
-      Scored in CI (issue 10): every paper result of an acquisition experiment is scored at the
-      CI profile, so that CI shows what it decides and what it does not. Strict (issue 10): the
+      Scored in CI: every paper result of an acquisition experiment is scored at the
+      CI profile, so that CI shows what it decides and what it does not. Strict: the
       paper says the effect reduces, so an equal gain fails; the claim was '<=' until then.
 
   - id: tilt_5deg.two_finger_grasp_count_tilted
@@ -862,7 +857,7 @@ claims:
       settles between two fingers.
     note: >-
       Not required. Two-finger grasps appear only at a few edge cells and depend on the contact
-      details of the hand model. Scored in CI (issue 10): every paper result of an acquisition
+      details of the hand model. Scored in CI: every paper result of an acquisition
       experiment is scored at the CI profile, so that CI shows what it decides and what it does
       not.
 
@@ -888,7 +883,7 @@ claims:
     note: >-
       Mean distance, in grid cells, from each two-finger grasp cell to the nearest cell outside
       the acquisition region. It is not run when there are no two-finger grasps. Not required,
-      for the same reason as the count. Scored in CI (issue 10): every paper result of an
+      for the same reason as the count. Scored in CI: every paper result of an
       acquisition experiment is scored at the CI profile, so that CI shows what it decides and
       what it does not.
 
@@ -915,8 +910,8 @@ claims:
     note: >-
       Bounds are atan(0.20) = 11.31° and atan(0.34) = 18.78°: the Table I dynamic and static μ for
       acrylic in water, assuming the triangles are acrylic. Scored in CI: the CI profile's pinch
-      angles resolve it to 1-2 deg. Engine fidelity, not a paper result (issue 10): the trial is
-      today's fixture pinch, two pads that press with the commanded squeeze and the μ set to Table
+      angles resolve it to 1-2 deg. Engine fidelity, not a paper result: the trial is
+      the fixture pinch, two pads that press with the commanded squeeze and the μ set to Table
       I, so it checks that an engine honours eq. (7) with the inputs it was given; the pinch by the
       hand (Figs. 13-15), whose limit angles and pinch force are the paper's results, is
       triangle_pinch_hand.
@@ -940,7 +935,7 @@ claims:
     ci: true
     calibrated: false
     note: >-
-      Engine fidelity, not a paper result (issue 10): the trial is today's fixture pinch, two pads
+      Engine fidelity, not a paper result: the trial is the fixture pinch, two pads
       that press with the commanded squeeze and the μ set to Table I, so it checks that an engine
       honours eq. (7) with the inputs it was given; the pinch by the hand (Figs. 13-15), whose limit
       angles and pinch force are the paper's results, is triangle_pinch_hand.
@@ -967,7 +962,7 @@ claims:
       limit_angle_suction_deg − limit_angle_no_suction_deg. The suction limit is from tan α = F_a μ
       / (F_a − F_s), with F_a = 5.5 N, F_s = 1.2 N and μ = 0.23 (acrylic, suction, dynamic), against
       atan(0.20) without suction. Not required: the real maximum pinch force changes with finger
-      pose. Engine fidelity, not a paper result (issue 10): the trial is today's fixture pinch, two
+      pose. Engine fidelity, not a paper result: the trial is the fixture pinch, two
       pads that press with the commanded squeeze and the μ set to Table I, so it checks that an
       engine honours eq. (7) with the inputs it was given; the pinch by the hand (Figs. 13-15),
       whose limit angles and pinch force are the paper's results, is triangle_pinch_hand.
@@ -983,7 +978,7 @@ claims:
     unit: N
     tolerance: 0.0
     tolerance_reason: >-
-      Engine physics, not the pinch sensor's ±0.3 N (issue 10): the squeeze ramps at 2 N/s, 2 mN
+      Engine physics, not the pinch sensor's ±0.3 N: the squeeze ramps at 2 N/s, 2 mN
       per 1 ms step, and the ejection is dated at the last step with the prism slower than 1
       mm/s; before slip the prism creeps at about 0.2 mm/s on the pads' tangential compliance,
       so an engine honouring eq. (7) with the set μ ejects within about 20 ms (0.04 N of ramp)
@@ -996,7 +991,7 @@ claims:
     note: >-
       RMS difference between the squeeze force at ejection with suction and the eq-7/Fig. 15 limit
       F_s sin α / (sin α − μ cos α), with the Table I dynamic μ (acrylic, suction), over the vertex
-      angles above α_c. Engine fidelity, not a paper result (issue 10): the trial is today's fixture
+      angles above α_c. Engine fidelity, not a paper result: the trial is the fixture
       pinch, two pads that press with the commanded squeeze and the μ set to Table I, so it checks
       that an engine honours eq. (7) with the inputs it was given; the pinch by the hand (Figs.
       13-15), whose limit angles and pinch force are the paper's results, is triangle_pinch_hand.
@@ -1022,7 +1017,7 @@ claims:
       contact sliding. A simulated contact may stay static until ejection, in which case the
       static-μ prediction fits better. In the fixture pinch the runs are made with the dynamic μ and
       compared with the dynamic- and static-μ predictions, so this checks that the engine honours
-      the μ it was given. Engine fidelity, not a paper result (issue 10): the trial is today's
+      the μ it was given. Engine fidelity, not a paper result: the trial is the
       fixture pinch, two pads that press with the commanded squeeze and the μ set to Table I, so it
       checks that an engine honours eq. (7) with the inputs it was given; the pinch by the hand
       (Figs. 13-15), whose limit angles and pinch force are the paper's results, is
@@ -1048,7 +1043,7 @@ claims:
     note: >-
       Fraction of the tested vertex angles where the simulated squeeze limit is at least the
       dynamic-μ prediction. Not required, for the same reason as dynamic_mu_fits_better. Engine
-      fidelity, not a paper result (issue 10): the trial is today's fixture pinch, two pads that
+      fidelity, not a paper result: the trial is the fixture pinch, two pads that
       press with the commanded squeeze and the μ set to Table I, so it checks that an engine honours
       eq. (7) with the inputs it was given; the pinch by the hand (Figs. 13-15), whose limit angles
       and pinch force are the paper's results, is triangle_pinch_hand.
@@ -1072,8 +1067,8 @@ claims:
     calibrated: false
     note: >-
       The largest squeeze force the simulated actuators reach over all vertex angles. The lower
-      side is not scored, because the maximum pinch force changes with finger pose. Model input
-      (issue 10): a held pinch records the actuator limit the harness commands, so this reads
+      side is not scored, because the maximum pinch force changes with finger pose. Model
+      input: a held pinch records the actuator limit the harness commands, so this reads
       back the 5.5 N input and cannot fail while the limit is set to it.
 
   # ---------------------------------------------------------------- triangle_pinch_hand
@@ -1324,7 +1319,7 @@ claims:
     unit: '1'
     tolerance: 0.0255
     tolerance_reason: >-
-      Engine physics, not Table I's scatter (issue 10): the harness sets this μ and measures it
+      Engine physics, not Table I's scatter: the harness sets this μ and measures it
       back. The tangential ramp (1 N/s on N = 1 N) moves 1 mN per 1 ms step, and slip is
       detected at 1 mm/s or 0.2 mm, so an engine with an exact Coulomb cone gives the set μ back
       within a fraction of a per cent; 5 % of the set μ bounds that with room, and a larger
@@ -1346,7 +1341,7 @@ claims:
     unit: '1'
     tolerance: 0.0105
     tolerance_reason: >-
-      Engine physics, not Table I's scatter (issue 10): the harness sets this μ and measures it
+      Engine physics, not Table I's scatter: the harness sets this μ and measures it
       back. The tangential ramp (1 N/s on N = 1 N) moves 1 mN per 1 ms step, and slip is
       detected at 1 mm/s or 0.2 mm, so an engine with an exact Coulomb cone gives the set μ back
       within a fraction of a per cent; 5 % of the set μ bounds that with room, and a larger
@@ -1368,7 +1363,7 @@ claims:
     unit: '1'
     tolerance: 0.0425
     tolerance_reason: >-
-      Engine physics, not Table I's scatter (issue 10): the harness sets this μ and measures it
+      Engine physics, not Table I's scatter: the harness sets this μ and measures it
       back. The tangential ramp (1 N/s on N = 1 N) moves 1 mN per 1 ms step, and slip is
       detected at 1 mm/s or 0.2 mm, so an engine with an exact Coulomb cone gives the set μ back
       within a fraction of a per cent; 5 % of the set μ bounds that with room, and a larger
@@ -1390,7 +1385,7 @@ claims:
     unit: '1'
     tolerance: 0.028
     tolerance_reason: >-
-      Engine physics, not Table I's scatter (issue 10): the harness sets this μ and measures it
+      Engine physics, not Table I's scatter: the harness sets this μ and measures it
       back. The tangential ramp (1 N/s on N = 1 N) moves 1 mN per 1 ms step, and slip is
       detected at 1 mm/s or 0.2 mm, so an engine with an exact Coulomb cone gives the set μ back
       within a fraction of a per cent; 5 % of the set μ bounds that with room, and a larger
@@ -1412,7 +1407,7 @@ claims:
     unit: '1'
     tolerance: 0.017
     tolerance_reason: >-
-      Engine physics, not Table I's scatter (issue 10): the harness sets this μ and measures it
+      Engine physics, not Table I's scatter: the harness sets this μ and measures it
       back. The tangential ramp (1 N/s on N = 1 N) moves 1 mN per 1 ms step, and slip is
       detected at 1 mm/s or 0.2 mm, so an engine with an exact Coulomb cone gives the set μ back
       within a fraction of a per cent; 5 % of the set μ bounds that with room, and a larger
@@ -1434,7 +1429,7 @@ claims:
     unit: '1'
     tolerance: 0.01
     tolerance_reason: >-
-      Engine physics, not Table I's scatter (issue 10): the harness sets this μ and measures it
+      Engine physics, not Table I's scatter: the harness sets this μ and measures it
       back. The tangential ramp (1 N/s on N = 1 N) moves 1 mN per 1 ms step, and slip is
       detected at 1 mm/s or 0.2 mm, so an engine with an exact Coulomb cone gives the set μ back
       within a fraction of a per cent; 5 % of the set μ bounds that with room, and a larger
@@ -1456,7 +1451,7 @@ claims:
     unit: '1'
     tolerance: 0.038
     tolerance_reason: >-
-      Engine physics, not Table I's scatter (issue 10): the harness sets this μ and measures it
+      Engine physics, not Table I's scatter: the harness sets this μ and measures it
       back. The tangential ramp (1 N/s on N = 1 N) moves 1 mN per 1 ms step, and slip is
       detected at 1 mm/s or 0.2 mm, so an engine with an exact Coulomb cone gives the set μ back
       within a fraction of a per cent; 5 % of the set μ bounds that with room, and a larger
@@ -1478,7 +1473,7 @@ claims:
     unit: '1'
     tolerance: 0.029
     tolerance_reason: >-
-      Engine physics, not Table I's scatter (issue 10): the harness sets this μ and measures it
+      Engine physics, not Table I's scatter: the harness sets this μ and measures it
       back. The tangential ramp (1 N/s on N = 1 N) moves 1 mN per 1 ms step, and slip is
       detected at 1 mm/s or 0.2 mm, so an engine with an exact Coulomb cone gives the set μ back
       within a fraction of a per cent; 5 % of the set μ bounds that with room, and a larger
@@ -1500,7 +1495,7 @@ claims:
     unit: '1'
     tolerance: 0.02
     tolerance_reason: >-
-      Engine physics, not Table I's scatter (issue 10): the harness sets this μ and measures it
+      Engine physics, not Table I's scatter: the harness sets this μ and measures it
       back. The tangential ramp (1 N/s on N = 1 N) moves 1 mN per 1 ms step, and slip is
       detected at 1 mm/s or 0.2 mm, so an engine with an exact Coulomb cone gives the set μ back
       within a fraction of a per cent; 5 % of the set μ bounds that with room, and a larger
@@ -1522,7 +1517,7 @@ claims:
     unit: '1'
     tolerance: 0.0115
     tolerance_reason: >-
-      Engine physics, not Table I's scatter (issue 10): the harness sets this μ and measures it
+      Engine physics, not Table I's scatter: the harness sets this μ and measures it
       back. The tangential ramp (1 N/s on N = 1 N) moves 1 mN per 1 ms step, and slip is
       detected at 1 mm/s or 0.2 mm, so an engine with an exact Coulomb cone gives the set μ back
       within a fraction of a per cent; 5 % of the set μ bounds that with room, and a larger
@@ -1544,7 +1539,7 @@ claims:
     unit: '1'
     tolerance: 0.058
     tolerance_reason: >-
-      Engine physics, not Table I's scatter (issue 10): the harness sets this μ and measures it
+      Engine physics, not Table I's scatter: the harness sets this μ and measures it
       back. The tangential ramp (1 N/s on N = 1 N) moves 1 mN per 1 ms step, and slip is
       detected at 1 mm/s or 0.2 mm, so an engine with an exact Coulomb cone gives the set μ back
       within a fraction of a per cent; 5 % of the set μ bounds that with room, and a larger
@@ -1566,7 +1561,7 @@ claims:
     unit: '1'
     tolerance: 0.0465
     tolerance_reason: >-
-      Engine physics, not Table I's scatter (issue 10): the harness sets this μ and measures it
+      Engine physics, not Table I's scatter: the harness sets this μ and measures it
       back. The tangential ramp (1 N/s on N = 1 N) moves 1 mN per 1 ms step, and slip is
       detected at 1 mm/s or 0.2 mm, so an engine with an exact Coulomb cone gives the set μ back
       within a fraction of a per cent; 5 % of the set μ bounds that with room, and a larger
@@ -1588,7 +1583,7 @@ claims:
     unit: '%'
     tolerance: 16.4
     tolerance_reason: >-
-      Engine physics (issue 10): the harness sets Table I's μ_suction / μ_water = 1.5263; an
+      Engine physics: the harness sets Table I's μ_suction / μ_water = 1.5263; an
       engine honouring each μ within 5 % keeps the ratio within 10.5 % of it, 16.1 percentage
       points, plus the 0.37 pp between the text's 53 % and Table I's means.
     evidence: engine_fidelity
@@ -1608,7 +1603,7 @@ claims:
     unit: '%'
     tolerance: 17.2
     tolerance_reason: >-
-      Engine physics (issue 10): the harness sets Table I's μ_suction / μ_water = 1.6034; an
+      Engine physics: the harness sets Table I's μ_suction / μ_water = 1.6034; an
       engine honouring each μ within 5 % keeps the ratio within 10.5 % of it, 16.9 percentage
       points, plus the 0.34 pp between the text's 60 % and Table I's means.
     evidence: engine_fidelity
@@ -1627,7 +1622,7 @@ claims:
     unit: '%'
     tolerance: 13
     tolerance_reason: >-
-      Engine physics (issue 10): the harness sets Table I's μ_suction / μ_water = 1.1765; an
+      Engine physics: the harness sets Table I's μ_suction / μ_water = 1.1765; an
       engine honouring each μ within 5 % keeps the ratio within 10.5 % of it, 12.4 percentage
       points, plus the 0.65 pp between the text's 17 % and Table I's means.
     evidence: engine_fidelity
@@ -1647,7 +1642,7 @@ claims:
     unit: '%'
     tolerance: 12.1
     tolerance_reason: >-
-      Engine physics (issue 10): the harness sets Table I's μ_suction / μ_water = 1.1500; an
+      Engine physics: the harness sets Table I's μ_suction / μ_water = 1.1500; an
       engine honouring each μ within 5 % keeps the ratio within 10.5 % of it, 12.1 percentage
       points, plus the 0.00 pp between the text's 15 % and Table I's means.
     evidence: engine_fidelity
@@ -1665,7 +1660,7 @@ claims:
     direction: negative
     unit: '%'
     tolerance_reason: >-
-      Engine physics (issue 10): the harness sets μ_water / μ_air = 0.667 (-33.3 %); an engine
+      Engine physics: the harness sets μ_water / μ_air = 0.667 (-33.3 %); an engine
       honouring each μ within 5 % keeps the ratio below 0.737, still a decrease, so no
       tolerance.
     evidence: engine_fidelity
@@ -1686,7 +1681,7 @@ claims:
     direction: negative
     unit: '%'
     tolerance_reason: >-
-      Engine physics (issue 10): the harness sets μ_water / μ_air = 0.894 (-10.6 %); an engine
+      Engine physics: the harness sets μ_water / μ_air = 0.894 (-10.6 %); an engine
       honouring each μ within 5 % keeps the ratio below 0.988, still a decrease, so no
       tolerance.
     evidence: engine_fidelity
@@ -1708,7 +1703,7 @@ claims:
     unit: '%'
     tolerance: 14.8
     tolerance_reason: >-
-      Engine physics (issue 10): the harness sets μ_water / μ_air = 0.9524 (-4.76 %); an engine
+      Engine physics: the harness sets μ_water / μ_air = 0.9524 (-4.76 %); an engine
       honouring each μ within 5 % keeps the ratio within 10.5 % of it, 10.0 percentage points,
       so |change| stays below 14.8 %.
     evidence: engine_fidelity
@@ -1728,7 +1723,7 @@ claims:
     unit: '%'
     tolerance: 14.5
     tolerance_reason: >-
-      Engine physics (issue 10): the harness sets μ_water / μ_air = 1.0357 (+3.57 %); an engine
+      Engine physics: the harness sets μ_water / μ_air = 1.0357 (+3.57 %); an engine
       honouring each μ within 5 % keeps the ratio within 10.5 % of it, 10.9 percentage points,
       so |change| stays below 14.5 %.
     evidence: engine_fidelity

@@ -1,4 +1,4 @@
-"""The contact finding (issue 13, point 4): PVC suction gain against the pad's resting gap.
+"""The contact finding: PVC suction gain against the pad's resting gap.
 
 Pure tables and text of `harness.contact_study`'s ``contact_report.md``, no matplotlib (the
 figures are `harness.scoring.report.fig_contact`'s):

@@ -1,4 +1,4 @@
-"""Figures of the contact finding (issue 13, point 4): `harness.contact_study`'s report.
+"""Figures of the contact finding: `harness.contact_study`'s report.
 
 - `draw_gain_vs_gap`: PVC suction gain (Sec. IV-A) against the pad's resting gap on the tube
   under 1 N (eq. 5's gap, Sec. III-B), one marker per engine and contact setting;
