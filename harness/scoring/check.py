@@ -37,10 +37,11 @@ import math
 import sys
 from collections.abc import Mapping, Sequence
 from pathlib import Path
-from typing import TextIO
+from typing import Any, TextIO
 
 import yaml
 
+from suctionbench.harness.scoring import sensitivity
 from suctionbench.harness.scoring.baseline import (
     BASELINE_SCHEMA_VERSION,
     DEFAULT_BASELINES_DIR,
@@ -107,6 +108,7 @@ def check_run(
     ci_only: bool = False,
     baselines_dir: str | Path | None = None,
     published: PublishedResults | None = None,
+    repeats: Sequence[str | Path] = (),
 ) -> CheckReport:
     """Scores every claim of the run's experiments for every engine (module docstring).
 
@@ -117,6 +119,9 @@ def check_run(
         baselines_dir: Compare with ``<baselines_dir>/<profile>.json`` when it exists; None
             compares with nothing.
         published: The claims; default ``results/published/stuart2019.yaml``.
+        repeats: More runs of the same profile (perturbed members, another machine's runs):
+            each unstable verdict of the baseline is then gated on its pass frequency over
+            all the runs (``baseline.frequency.<claim>`` rows, `frequency_rows`).
 
     Returns:
         The report; its ``exit_code`` is the ``check`` exit code.
@@ -148,6 +153,9 @@ def check_run(
     report.rows += compare_verdicts(baseline, report, path, skip=mismatches)
     report.rows += compare_rows(baseline, report, published, path, skip=mismatches)
     report.rows += compare_baseline(baseline, report, path, strict=ci_only)
+    if repeats:
+        others = [score_run(load_run(r), published, ci_only=ci_only) for r in repeats]
+        report.rows += frequency_rows(baseline, [report, *others], path)
     if mismatches and ci_only:
         changes = sorted({f"{e} {then} -> {now}" for (_, e), (then, now) in mismatches.items()})
         report.notes.append(
@@ -155,6 +163,37 @@ def check_run(
             f"`{accept_command(run.path)}`, which rewrites the baseline and records the versions"
         )
     return report
+
+
+def frequency_rows(
+    baseline: Mapping[str, Any], reports: Sequence[CheckReport], source: str | Path
+) -> list[CheckRow]:
+    """One ``baseline.frequency.<claim>`` row per unstable claim × engine of the baseline:
+    its pass count over `reports`, failing when `sensitivity.frequency_p_value` is below
+    `sensitivity.FREQUENCY_P_VALUE` (a frequency that changed, not a single flip)."""
+    rows: list[CheckRow] = []
+    for (claim, engine), accepted in sorted(sensitivity.unstable_verdicts(baseline).items()):
+        verdicts = [
+            r.verdict
+            for rep in reports
+            for r in rep.claim_rows()
+            if (r.claim, r.engine) == (claim, engine)
+        ]
+        if not verdicts:
+            continue
+        passes = verdicts.count("pass")
+        p_value = sensitivity.frequency_p_value(passes, len(verdicts), accepted)
+        rows.append(
+            _baseline_row(
+                claim.split(".", 1)[0], "*", engine, None, float(passes), None,
+                "pass" if p_value >= sensitivity.FREQUENCY_P_VALUE else "fail", str(source),
+                f"passes in {passes} of {len(verdicts)} runs; the baseline's ensemble "
+                f"{accepted.get('pass', 0)} of {sum(accepted.values())} (p = {p_value:.3g})",
+                claim=f"baseline.frequency.{claim}",
+                expected=f"frequency as in the baseline, p >= {sensitivity.FREQUENCY_P_VALUE:g}",
+            )
+        )  # fmt: skip
+    return rows
 
 
 # ----------------------------------------------------------------------------- output
@@ -273,8 +312,10 @@ def run_check(
     baselines_dir: str | Path | None = DEFAULT_BASELINES_DIR,
     stdout: TextIO | None = None,
     stderr: TextIO | None = None,
+    repeats: Sequence[str | Path] = (),
 ) -> int:
-    """What ``suctionbench check RUN_DIR [--json] [--ci]`` does; returns the exit code.
+    """What ``suctionbench check RUN_DIR [--json] [--ci] [--repeats RUN ...]`` does; returns
+    the exit code.
 
     Args:
         run_dir: The run directory.
@@ -292,7 +333,7 @@ def run_check(
     stdout = stdout or sys.stdout
     stderr = stderr or sys.stderr
     try:
-        report = check_run(run_dir, ci_only=ci_only, baselines_dir=baselines_dir)
+        report = check_run(run_dir, ci_only=ci_only, baselines_dir=baselines_dir, repeats=repeats)
     except RunDirError as exc:
         print(f"suctionbench: error: {exc}", file=stderr)
         return 2
@@ -388,6 +429,14 @@ def run_from_args(args: argparse.Namespace) -> int:
     if given and not args.accept:
         print(f"suctionbench: error: {', '.join(given)} need --accept", file=sys.stderr)
         return 2
+    if args.repeats and (args.accept or args.no_baseline):
+        other = "--accept" if args.accept else "--no-baseline"
+        print(
+            f"suctionbench: error: --repeats compares with the baseline: not with {other} "
+            "(accept perturbed runs with --ensemble)",
+            file=sys.stderr,
+        )
+        return 2
     if args.accept:
         try:
             reasons = parse_reasons(args.reason, args.reasons)
@@ -399,7 +448,7 @@ def run_from_args(args: argparse.Namespace) -> int:
             args.run_dir, args.baseline_file, tolerance, reasons, ensemble=args.ensemble
         )
     baselines = None if args.no_baseline else DEFAULT_BASELINES_DIR
-    return run_check(args.run_dir, args.json, args.ci, baselines)
+    return run_check(args.run_dir, args.json, args.ci, baselines, repeats=args.repeats)
 
 
 def main(argv: Sequence[str] | None = None) -> int:

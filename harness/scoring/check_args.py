@@ -24,6 +24,14 @@ def add_check_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--no-baseline", action="store_true", help="skip the baseline check")
     parser.add_argument(
+        "--repeats",
+        nargs="+",
+        default=[],
+        metavar="RUN",
+        help="more runs of the same profile: each verdict the baseline found unstable is gated "
+        "on how often it passes over all the runs, not on one",
+    )
+    parser.add_argument(
         "--accept",
         action="store_true",
         help="write the run as its profile's baseline (versions, verdicts, expected failures)",

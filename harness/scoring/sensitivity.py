@@ -37,8 +37,10 @@ from suctionbench.harness.scoring.rows import CheckReport
 from suctionbench.harness.trials.perturbation import START_PERTURBATION_M
 
 __all__ = [
+    "FREQUENCY_P_VALUE",
     "SPREAD_FACTOR",
     "describe",
+    "frequency_p_value",
     "measure",
     "metric_tolerance",
     "unstable_discrimination",
@@ -47,6 +49,9 @@ __all__ = [
 
 SPREAD_FACTOR = 2.0
 """A metric's tolerance over the largest deviation seen in the ensemble (module docstring)."""
+FREQUENCY_P_VALUE = 0.01
+"""Several runs checked together fail an unstable verdict whose pass count is this improbable
+under the ensemble's pass frequency (`frequency_p_value`)."""
 
 
 def _finite(value: Any) -> float | None:
@@ -170,3 +175,16 @@ def describe(counts: Mapping[str, int]) -> str:
     """``unstable: passes in 2 of 4 perturbed runs`` for a verdict's counts."""
     runs = sum(counts.values())
     return f"unstable: passes in {counts.get('pass', 0)} of {runs} runs 1 um apart"
+
+
+def frequency_p_value(passes: int, runs: int, accepted: Mapping[str, int]) -> float:
+    """How probable `passes` of `runs` is for a verdict the ensemble saw pass with
+    ``accepted`` counts: the two-sided exact binomial p-value at the ensemble's pass
+    frequency, shrunk as ``(k + 1/2) / (n + 1)`` so that a frequency the ensemble saw as 0 or
+    1 is not taken as certain. A handful of runs can only fail a verdict that flipped
+    completely (every run fails a claim the ensemble saw pass nearly always)."""
+    n0 = sum(accepted.values())
+    p = (accepted.get("pass", 0) + 0.5) / (n0 + 1.0)
+    probs = [math.comb(runs, i) * p**i * (1.0 - p) ** (runs - i) for i in range(runs + 1)]
+    seen = probs[passes]
+    return min(1.0, sum(q for q in probs if q <= seen * (1.0 + 1e-12)))

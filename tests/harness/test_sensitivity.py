@@ -108,3 +108,29 @@ def test_the_report_lists_the_unstable_verdicts_with_their_pass_frequency(tmp_pa
     assert f"| `{GAIN}` | mujoco | paper result | fail |" in section
     assert "passes in 2 of 3 runs 1 um apart" in section
 
+
+
+def test_the_binomial_p_value_of_a_pass_frequency():
+    from suctionbench.harness.scoring.sensitivity import frequency_p_value
+
+    # an ensemble of 4 that passed 2: any count of 3 more runs is plausible
+    assert frequency_p_value(0, 3, {"pass": 2, "fail": 2}) == pytest.approx(0.25)
+    # one that passed 4 of 4 (shrunk to 0.9): 0 passes in 6 runs is not
+    assert frequency_p_value(0, 6, {"pass": 4}) == pytest.approx(0.1**6)
+
+
+def test_several_runs_gate_an_unstable_verdict_on_how_often_it_passes(tmp_path):
+    nominal = _run(tmp_path, "nominal", 0)
+    members = [_run(tmp_path, f"p{k}", k) for k in range(1, 6)]
+    members.append(_run(tmp_path, "p6", 6, suction_rows=5))  # passes 6 of 7
+    out = tmp_path / "baselines"
+    write_baseline(nominal, out / "default.json", reasons=NO_SPEED, ensemble=members)
+    failing = [_run(tmp_path, f"f{k}", 10 + k, suction_rows=5) for k in range(6)]
+    one = check_run(failing[0], baselines_dir=out)
+    assert one.exit_code == 0  # one failing run: a verdict the ensemble gave
+    report = check_run(failing[0], baselines_dir=out, repeats=failing[1:])
+    row = rows_of(report, f"baseline.frequency.{GAIN}")["mujoco"]
+    assert row.verdict == "fail" and "passes in 0 of 6 runs" in row.note
+    assert report.exit_code == 1
+    fine = check_run(nominal, baselines_dir=out, repeats=members[:3])
+    assert rows_of(fine, f"baseline.frequency.{GAIN}")["mujoco"].verdict == "pass"
