@@ -387,6 +387,9 @@ def run_accept(
         print(f"suctionbench: error: {exc}", file=stderr)
         return 2
     data = load_baseline(path)
+    if path.resolve().parent == Path(DEFAULT_BASELINES_DIR).resolve():
+        written = _record_history(run_dir, data)
+        print(f"appended the accepted verdicts to {written}", file=stdout)
     versions = ", ".join(f"{e} {v}" for e, v in sorted(data["engine_versions"].items()))
     print(
         f"wrote {path}: {len(data['expected_failures'])} expected failures, "
@@ -414,6 +417,17 @@ def run_accept(
             file=stdout,
         )
     return 0
+
+
+def _record_history(run_dir: str | Path, baseline: Mapping[str, Any]) -> Path:
+    """Appends the accepted run's claim × engine rows to the history of verdicts
+    (`harness.scoring.history`), marked unstable where the new baseline's ensemble says so."""
+    from suctionbench.harness.scoring.history import append_history, history_rows
+
+    run = load_run(run_dir)
+    report = score_run(run, load_published(), ci_only=run.profile == "ci")
+    compare_verdicts(baseline, report)
+    return append_history(history_rows(report, str(baseline.get("machine", ""))))
 
 
 def run_from_args(args: argparse.Namespace) -> int:

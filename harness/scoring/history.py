@@ -1,0 +1,149 @@
+"""The history of verdicts: every accepted check, one tidy table, and what moved between two
+engine versions.
+
+``suctionbench check RUN --accept`` appends one row per claim × engine of the accepted run to
+`HISTORY_PATH` (`results/history/verdicts.csv`, committed with the baseline): when it was
+accepted, the profile, the harness commit the run was made with, the machine, the contact
+setting, the engine and its version, the claim, its metric, the simulated value, the claim's
+tolerance, the verdict, and whether it was required, its kind of evidence, and unstable
+(`harness.scoring.sensitivity`). `read_history` reads it: ``pandas.read_csv`` with the
+versions kept as text.
+
+`what_moved` compares adjacent versions of one engine in such a table: the claims whose
+verdict changed, and the values that moved by more than the claim's tolerance.
+"""
+
+from __future__ import annotations
+
+import datetime as _dt
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+from suctionbench.harness.paths import REPO_DIR
+from suctionbench.harness.scoring.rows import CheckReport
+
+__all__ = [
+    "COLUMNS",
+    "HISTORY_PATH",
+    "append_history",
+    "history_rows",
+    "read_history",
+    "what_moved",
+]
+
+HISTORY_PATH = REPO_DIR / "results" / "history" / "verdicts.csv"
+COLUMNS = (
+    "accepted_utc", "profile", "harness_commit", "machine", "contact", "engine",
+    "engine_version", "claim", "metric", "simulated", "tolerance", "verdict", "required",
+    "evidence", "unstable",
+)  # fmt: skip
+
+
+def _run_facts(report: CheckReport) -> dict[str, dict[str, Any]]:
+    """Experiment -> its harness commit, contact setting and engine versions."""
+    out: dict[str, dict[str, Any]] = {}
+    for name, data in report.run.experiments.items():
+        info = data.info or {}
+        git = info.get("git") if isinstance(info.get("git"), dict) else {}
+        meta = info.get("metadata") if isinstance(info.get("metadata"), dict) else {}
+        experiment = meta.get("experiment") if isinstance(meta.get("experiment"), dict) else {}
+        versions: dict[str, str] = {}
+        if data.table is not None and {"engine", "engine_version"} <= set(data.table.columns):
+            for engine, version in zip(
+                data.table["engine"], data.table["engine_version"], strict=True
+            ):
+                versions.setdefault(str(engine), str(version))
+        commit = str(git.get("commit") or "")[:12]
+        out[name] = {
+            "commit": commit + ("+dirty" if git.get("dirty") and commit else ""),
+            "contact": experiment.get("contact", "default"),
+            "versions": versions,
+        }
+    return out
+
+
+def history_rows(
+    report: CheckReport, machine: str, accepted_utc: str | None = None
+) -> pd.DataFrame:
+    """The history rows of an accepted report (module docstring)."""
+    accepted_utc = accepted_utc or _dt.datetime.now(_dt.UTC).strftime("%Y-%m-%dT%H:%M:%SZ")
+    facts = _run_facts(report)
+    rows = []
+    for r in report.claim_rows():
+        fact = facts.get(r.experiment, {"commit": "", "contact": "default", "versions": {}})
+        rows.append(
+            {
+                "accepted_utc": accepted_utc,
+                "profile": report.run.profile or "default",
+                "harness_commit": fact["commit"],
+                "machine": machine,
+                "contact": fact["contact"],
+                "engine": r.engine,
+                "engine_version": fact["versions"].get(r.engine, ""),
+                "claim": r.claim,
+                "metric": r.metric,
+                "simulated": r.simulated,
+                "tolerance": r.tolerance,
+                "verdict": r.verdict,
+                "required": r.required,
+                "evidence": r.evidence,
+                "unstable": bool(r.unstable),
+            }
+        )
+    return pd.DataFrame(rows, columns=list(COLUMNS))
+
+
+def append_history(rows: pd.DataFrame, path: str | Path = HISTORY_PATH) -> Path:
+    """Appends `rows` to the history CSV (written with its header when new)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    new = not path.is_file() or path.stat().st_size == 0
+    rows.to_csv(path, mode="a", header=new, index=False, lineterminator="\n")
+    return path
+
+
+def read_history(path: str | Path = HISTORY_PATH) -> pd.DataFrame:
+    """The history table, versions and commits as text."""
+    return pd.read_csv(path, dtype={"engine_version": str, "harness_commit": str})
+
+
+def _version_key(version: str) -> tuple:
+    from packaging.version import InvalidVersion, Version
+
+    text = str(version).split()[1] if str(version).startswith("pybullet ") else str(version)
+    try:
+        return (0, Version(text))
+    except InvalidVersion:
+        return (1, text)
+
+
+def what_moved(history: pd.DataFrame, engine: str, profile: str = "ci") -> pd.DataFrame:
+    """Between each pair of adjacent versions of `engine` (the latest accepted rows of each,
+    one profile and contact setting): ``from_version, to_version, claim, change, before,
+    after`` where ``change`` is ``verdict`` (the verdict differs) or ``value`` (same verdict,
+    the value moved by more than the claim's tolerance)."""
+    df = history[(history["engine"] == engine) & (history["profile"] == profile)]
+    out = []
+    if df.empty:
+        return pd.DataFrame(
+            columns=["from_version", "to_version", "claim", "change", "before", "after"]
+        )
+    latest = df.sort_values("accepted_utc").groupby(["engine_version", "claim"]).tail(1)
+    versions = sorted(latest["engine_version"].unique(), key=_version_key)
+    for a, b in zip(versions, versions[1:], strict=False):
+        left = latest[latest["engine_version"] == a].set_index("claim")
+        right = latest[latest["engine_version"] == b].set_index("claim")
+        for claim in sorted(set(left.index) & set(right.index)):
+            x, y = left.loc[claim], right.loc[claim]
+            if x["verdict"] != y["verdict"]:
+                out.append((a, b, claim, "verdict", x["verdict"], y["verdict"]))
+                continue
+            tol = x["tolerance"]
+            if pd.notna(x["simulated"]) and pd.notna(y["simulated"]) and pd.notna(tol):
+                if abs(float(y["simulated"]) - float(x["simulated"])) > float(tol):
+                    out.append((a, b, claim, "value", x["simulated"], y["simulated"]))
+    return pd.DataFrame(
+        out, columns=["from_version", "to_version", "claim", "change", "before", "after"]
+    )

@@ -1,0 +1,66 @@
+"""The history of verdicts: its rows, and what moved between adjacent engine versions."""
+
+from __future__ import annotations
+
+import pandas as pd
+import pytest
+from check_runs import NO_SPEED, two_engine_table, write_single
+
+from suctionbench.harness.scoring.check import check_run
+from suctionbench.harness.scoring.history import (
+    COLUMNS,
+    HISTORY_PATH,
+    append_history,
+    history_rows,
+    read_history,
+    what_moved,
+)
+
+GAIN = "pvc_tube_grid.suction_gain_pct"
+
+
+def _rows(tmp_path, name, version, suction_rows=4):
+    run = write_single(tmp_path / name, two_engine_table(suction_rows, dart_version=version))
+    return history_rows(check_run(run), machine="test machine", accepted_utc=f"t{version}")
+
+
+def test_an_accepted_run_appends_one_tidy_row_per_claim_and_engine(tmp_path):
+    rows = _rows(tmp_path, "a", "1.0")
+    path = append_history(rows, tmp_path / "history" / "verdicts.csv")
+    append_history(rows, path)
+    table = read_history(path)
+    assert list(table.columns) == list(COLUMNS)
+    assert len(table) == 2 * len(rows)
+    gain = table[(table["claim"] == GAIN) & (table["engine"] == "dart")].iloc[0]
+    assert gain["verdict"] == "pass" and gain["engine_version"] == "1.0"
+    assert gain["simulated"] == pytest.approx(100 * 5 / 15)
+
+
+def test_what_moved_names_the_changed_verdicts_between_adjacent_versions(tmp_path):
+    history = pd.concat(
+        [
+            _rows(tmp_path, "v1", "1.0", suction_rows=4),  # gain 33 %: holds 34 ± 20
+            _rows(tmp_path, "v2", "1.1", suction_rows=4),
+            _rows(tmp_path, "v3", "2.0", suction_rows=3),  # gain 0 %: fails
+        ]
+    )
+    history["profile"] = "ci"
+    moved = what_moved(history, "dart")
+    changed = moved[moved["claim"] == GAIN]
+    assert changed[["from_version", "to_version", "change"]].values.tolist() == [
+        ["1.1", "2.0", "verdict"]
+    ]
+    assert what_moved(history, "mujoco").empty  # one version only
+
+
+def test_accepting_into_another_file_leaves_the_shipped_history_alone(tmp_path):
+    from suctionbench.harness.cli import main
+
+    before = HISTORY_PATH.read_bytes() if HISTORY_PATH.exists() else None
+    run = write_single(tmp_path / "run", two_engine_table())
+    reason = f"--reason={next(iter(NO_SPEED))}=no speed column"
+    assert (
+        main(["check", str(run), "--accept", "--baseline-file", str(tmp_path / "b.json"), reason])
+        == 0
+    )
+    assert (HISTORY_PATH.read_bytes() if HISTORY_PATH.exists() else None) == before
