@@ -12,8 +12,9 @@ physical change each, and scores every run with ``check --ci`` against
 - ``mu_sandpaper``: the PVC tube with Table I's sandpaper mu instead of acrylic's;
 - ``mu_sandpaper_pinch``: the fixture pinch of Fig. 13 with the same change.
 
-Each must fail ``check --ci`` (exit 1); the script prints, per mutation, the exit code and the
-required rows that fail, and writes them to ``--json`` (the committed record is
+Each must fail ``check --ci`` in the engines run (a required row of MuJoCo, PyBullet or DART
+failing); the script prints, per mutation, the required rows that fail, and writes them to
+``--json`` (the committed record is
 `results/baselines/mutations_ci.json`).
 
     .venv/bin/python bench/gate_mutations.py [--out DIR] [--workers N] [--json FILE]
@@ -66,12 +67,19 @@ def run_mutation(name: str, out: Path, workers: int) -> dict:
     run_dir = out / name
     run_ci(path, list(REPRODUCE_ENGINES), workers, run_dir)
     report = check_run(run_dir, ci_only=True, baselines_dir=BASELINES_DIR)
-    failing = [f"{r.claim}@{r.engine}" for r in report.blocking()]
+    # rows of the engines run (the experiment file also lists Klamp't, which is not run here)
+    failing = [
+        f"{r.claim}@{r.engine}"
+        for r in report.blocking()
+        if r.engine in REPRODUCE_ENGINES or r.engine == "-"
+    ]
+    caught = bool(failing)
     return {
         "mutation": name,
         "experiment": experiment,
         "change": f"{field} = {value}",
         "check_exit_code": report.exit_code,
+        "caught": caught,
         "required_rows_failing": len(failing),
         "failing": failing,
     }
@@ -92,14 +100,14 @@ def main(argv: list[str] | None = None) -> int:
     for r in results:
         shown = ", ".join(r["failing"][:6]) + (" ..." if len(r["failing"]) > 6 else "")
         print(
-            f"{r['mutation']:<20} exit {r['check_exit_code']}  "
+            f"{r['mutation']:<20} {'caught' if r['caught'] else 'MISSED'}  "
             f"{r['required_rows_failing']:>3} required rows fail: {shown}"
         )
     if args.json:
         baseline = json.loads((BASELINES_DIR / "ci.json").read_text(encoding="utf-8"))
         body = {"baseline_machine": baseline.get("machine"), "mutations": results}
         args.json.write_text(json.dumps(body, indent=1) + "\n", encoding="utf-8")
-    caught = all(r["check_exit_code"] == 1 for r in results)
+    caught = all(r["caught"] for r in results)
     print("every mutation fails check --ci" if caught else "a mutation PASSES check --ci")
     return 0 if caught else 1
 
