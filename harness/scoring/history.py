@@ -5,8 +5,8 @@ engine versions.
 `HISTORY_PATH` (`results/history/verdicts.csv`, committed with the baseline): when it was
 accepted, the profile, the harness commit the run was made with, the machine, the contact
 setting, the engine and its version, the claim, its metric, the simulated value, the claim's
-tolerance, the verdict, and whether it was required, its kind of evidence, and unstable
-(`harness.scoring.sensitivity`). `read_history` reads it: ``pandas.read_csv`` with the
+tolerance, the verdict, and whether it was required, its kind of evidence, unstable
+(`harness.scoring.sensitivity`), and a note (why a version is ``unsupported``). `read_history` reads it: ``pandas.read_csv`` with the
 versions kept as text.
 
 `what_moved` compares adjacent versions of one engine in such a table: the claims whose
@@ -37,7 +37,7 @@ HISTORY_PATH = REPO_DIR / "results" / "history" / "verdicts.csv"
 COLUMNS = (
     "accepted_utc", "profile", "harness_commit", "machine", "contact", "engine",
     "engine_version", "claim", "metric", "simulated", "tolerance", "verdict", "required",
-    "evidence", "unstable",
+    "evidence", "unstable", "note",
 )  # fmt: skip
 
 
@@ -90,6 +90,7 @@ def history_rows(
                 "required": r.required,
                 "evidence": r.evidence,
                 "unstable": bool(r.unstable),
+                "note": "",
             }
         )
     return pd.DataFrame(rows, columns=list(COLUMNS))
