@@ -6,8 +6,8 @@ engine versions.
 accepted, the profile, the harness commit the run was made with, the machine, the contact
 setting, the engine and its version, the claim, its metric, the simulated value, the claim's
 tolerance, the verdict, and whether it was required, its kind of evidence, unstable
-(`harness.scoring.sensitivity`), and a note (why a version is ``unsupported``). `read_history` reads it: ``pandas.read_csv`` with the
-versions kept as text.
+(`harness.scoring.sensitivity`), and a note (why a version is ``unsupported``).
+`read_history` reads it: ``pandas.read_csv`` with the versions kept as text.
 
 `what_moved` compares adjacent versions of one engine in such a table: the claims whose
 verdict changed, and the values that moved by more than the claim's tolerance.
