@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import json
 import math
+import re
 from collections.abc import Mapping, Sequence
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -31,7 +32,7 @@ import pandas as pd
 from suctionbench.harness.paths import BASELINES_DIR
 from suctionbench.harness.scoring import sensitivity
 from suctionbench.harness.scoring.claims import PublishedResults, load_published
-from suctionbench.harness.scoring.metrics import scalar_metrics
+from suctionbench.harness.scoring.metrics import RESOLUTION_KEY, scalar_metrics
 from suctionbench.harness.scoring.rows import CheckReport, CheckRow, score_run
 from suctionbench.harness.scoring.run_data import RunData, load_run
 
@@ -220,6 +221,7 @@ def write_baseline(
         )
     versions: dict[str, dict[str, str]] = {}
     metrics: dict[str, dict[str, dict[str, float | str | None]]] = {}
+    resolutions: dict[str, dict[str, dict[str, float]]] = {}
     for name, data in run.experiments.items():
         values = report.metrics.get(name)
         if data.table is None or not values:
@@ -229,6 +231,13 @@ def write_baseline(
             engine: {k: _encode(v) for k, v in sorted(scalar_metrics(m).items())}
             for engine, m in sorted(values.items())
         }
+        found = {
+            engine: dict(sorted(m[RESOLUTION_KEY].items()))
+            for engine, m in sorted(values.items())
+            if m.get(RESOLUTION_KEY)
+        }
+        if found:
+            resolutions[name] = found
     engines: dict[str, str] = {}
     for per_engine in versions.values():
         for engine, version in per_engine.items():
@@ -257,6 +266,7 @@ def write_baseline(
         "flag_changes": changes,
         "expected_failures": failures,
         "metrics": metrics,
+        "resolutions": resolutions,
     }
     if members:
         body["sensitivity"] = sensitivity.measure(
@@ -732,6 +742,7 @@ def metric_row(
     ``max(tolerance_abs, tolerance_rel |old|, the ensemble's spread tolerance)``."""
     raw = baseline.get("metrics", {}).get(experiment, {}).get(engine, {}).get(metric)
     spread_tol, spread = sensitivity.metric_tolerance(baseline, experiment, engine, metric)
+    resolution = _resolution_of(baseline, experiment, engine, metric)
     return _metric_row(
         experiment,
         metric,
@@ -744,7 +755,24 @@ def metric_row(
         spread_tol=spread_tol,
         spread=spread,
         runs=int((baseline.get("sensitivity") or {}).get("runs", 1)),
+        resolution=resolution,
     )
+
+
+def _resolution_of(baseline: Mapping[str, Any], experiment: str, engine: str, metric: str) -> float:
+    """What the sampling resolves of a baseline metric (one cell pair of an area, the gain one
+    cell pair makes, one bisection step of a ray), 0 when it records none. A series point
+    ``name{condition}@x`` takes its series' resolution."""
+    per = ((baseline.get("resolutions") or {}).get(experiment) or {}).get(engine) or {}
+    for name in (
+        metric,
+        metric.split("@", 1)[0],
+        re.sub(r"\{[^}]*\}", "", metric.split("@", 1)[0]),
+    ):
+        value = per.get(name)
+        if isinstance(value, int | float) and math.isfinite(value):
+            return float(value)
+    return 0.0
 
 
 def _metric_row(
@@ -759,6 +787,7 @@ def _metric_row(
     spread_tol: float = 0.0,
     spread: float = 0.0,
     runs: int = 1,
+    resolution: float = 0.0,
 ) -> CheckRow:
     if new is None:
         return _baseline_row(
@@ -785,5 +814,8 @@ def _metric_row(
             f"tolerance {sensitivity.SPREAD_FACTOR:g} x the largest deviation {spread:.3g} of "
             f"{runs} runs 1 um apart"
         )
+    if resolution > allowed:
+        allowed = resolution
+        note = f"tolerance one step of what the sampling resolves ({resolution:.3g})"
     verdict = "pass" if abs(new - old) <= allowed * (1 + 1e-12) else "fail"
     return _baseline_row(experiment, metric, engine, old, new, allowed, verdict, source, note)

@@ -10,7 +10,8 @@ which changes the arithmetic and nothing physical), and it stores what the membe
 
 - ``metric_spread``: per experiment × engine × metric, the largest deviation of a member
   from the nominal value. A metric's tolerance is ``SPREAD_FACTOR`` times it, never less
-  than the baseline's 1 % (`metric_tolerance`).
+  than the baseline's 1 % nor than one step of the metric's resolution (`metric_tolerance`,
+  `harness.scoring.baseline.metric_row`).
 - ``verdicts``: the claim × engine rows whose verdict differs between the runs, with how
   many runs gave each verdict. Such a verdict is *unstable*: one run cannot say whether it
   regressed, so ``check`` accepts any verdict the ensemble gave and labels the row with its

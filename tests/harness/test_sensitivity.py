@@ -75,14 +75,18 @@ def test_a_change_beyond_twice_the_spread_still_fails(tmp_path, baselines):
     assert rows_of(report, GAIN_METRIC)["mujoco"].verdict == "fail"
 
 
-def test_a_metric_that_did_not_move_in_the_ensemble_keeps_the_one_percent_tolerance(
+def test_a_metric_that_did_not_move_in_the_ensemble_is_gated_at_its_resolution(
     tmp_path, baselines
 ):
+    # one row of the no-hydro block fewer: 3 cells of 1 cm² (mirrored) against one cell pair
     report = check_run(_run(tmp_path, "nohydro", 5, no_hydro_rows=2), baselines_dir=baselines)
     row = rows_of(report, NO_HYDRO_METRIC)["mujoco"]
-    assert row.verdict == "fail"
-    assert row.tolerance == pytest.approx(0.01 * row.published)
+    assert row.tolerance == pytest.approx(2e-4)  # one mirrored cell pair, not 1 % of 9 cm²
+    assert "what the sampling resolves" in row.note
+    assert abs(row.error) > row.tolerance and row.verdict == "fail"
     assert report.exit_code == 1
+    ray = rows_of(report, "baseline.pvc_tube_grid.ray_reach_drag_12deg_m")["mujoco"]
+    assert ray.verdict == "pass" and ray.tolerance > 0.01 * ray.published
 
 
 def test_a_member_that_is_not_a_perturbed_run_is_refused(tmp_path):
