@@ -313,7 +313,7 @@ def _cmd_run(args) -> int:
     if table is None:
         return EXIT_ENGINE
     print(f"results in {out}/trials.parquet ({len(table)} trials), run.json, log.mcap")
-    if experiment.kind == "acquisition":
+    if experiment.kind == "acquisition" and len(table) and (out / "run.json").is_file():
         from suctionbench.harness.scoring.run_summary import acquisition_summary
 
         for line in acquisition_summary(out):
