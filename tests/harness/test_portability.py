@@ -4,8 +4,8 @@
 runner produced with the same engine versions and the same trials (the fixture pinch, whose
 sweep changed since, left out). With 1 % tolerances eight of them fail against the baseline
 accepted on an AMD EPYC (DART's PVC drag and suction gains, its 1 kg pump-sweep gains,
-PyBullet's fingertip speeds). The baseline's tolerances, derived from runs 1 µm apart on the
-accepting machine, never from these numbers, must hold all of them.
+PyBullet's fingertip speeds). The baseline's tolerances (its resolutions, and the spread of
+runs 1 µm apart on the accepting machine, never these numbers) must hold all of them.
 """
 
 from __future__ import annotations
@@ -58,16 +58,18 @@ def test_every_metric_of_another_machine_is_within_the_baselines_tolerance():
     "experiment, engine, metric",
     [
         ("pvc_tube_grid", "dart", "drag_gain_pct"),
-        ("pvc_tube_grid", "pybullet", "fingertip_speed_max_ms"),
         ("pump_sweep", "dart", "suction_gain_pct_vs_pump_scale@1"),
+        ("pvc_tube_grid", "pybullet", "fingertip_speed_max_ms"),
+        ("pvc_tube_grid", "pybullet", "fingertip_speed_p95_ms"),
     ],
 )
-def test_a_row_that_fails_at_one_percent_passes_within_its_measured_spread(
+def test_a_row_that_fails_at_one_percent_passes_within_its_resolution_or_spread(
     experiment, engine, metric
 ):
     baseline, other, _ = _compared()
-    raw = other["metrics"][experiment][engine][metric]
-    without = {k: v for k, v in baseline.items() if k != "sensitivity"}
-    assert metric_row(without, experiment, engine, metric, _decode(raw)).verdict == "fail"
-    row = metric_row(baseline, experiment, engine, metric, _decode(raw))
-    assert row.verdict == "pass" and "largest deviation" in row.note
+    raw = _decode(other["metrics"][experiment][engine][metric])
+    one_percent = {k: v for k, v in baseline.items() if k not in ("sensitivity", "resolutions")}
+    assert metric_row(one_percent, experiment, engine, metric, raw).verdict == "fail"
+    row = metric_row(baseline, experiment, engine, metric, raw)
+    assert row.verdict == "pass"
+    assert "largest deviation" in row.note or "what the sampling resolves" in row.note
