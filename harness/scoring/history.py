@@ -6,8 +6,8 @@ engine versions.
 accepted, the profile, the harness commit the run was made with, the machine, the contact
 setting, the engine and its version, the claim, its metric, the simulated value, the claim's
 tolerance, the verdict, and whether it was required, its kind of evidence, unstable
-(`harness.scoring.sensitivity`), and a note (why a version is ``unsupported``). `read_history` reads it: ``pandas.read_csv`` with the
-versions kept as text.
+(`harness.scoring.sensitivity`), and a note (why a version is ``unsupported``).
+`read_history` reads it: ``pandas.read_csv`` with the versions kept as text.
 
 `what_moved` compares adjacent versions of one engine in such a table: the claims whose
 verdict changed, and the values that moved by more than the claim's tolerance.
@@ -110,6 +110,11 @@ def read_history(path: str | Path = HISTORY_PATH) -> pd.DataFrame:
     return pd.read_csv(path, dtype={"engine_version": str, "harness_commit": str})
 
 
+def version_order(versions) -> list[str]:
+    """Engine versions oldest first (PEP 440 order; PyBullet's ``pybullet X (API n)`` by X)."""
+    return sorted({str(v) for v in versions}, key=_version_key)
+
+
 def _version_key(version: str) -> tuple:
     from packaging.version import InvalidVersion, Version
 
@@ -125,14 +130,16 @@ def what_moved(history: pd.DataFrame, engine: str, profile: str = "ci") -> pd.Da
     one profile and contact setting): ``from_version, to_version, claim, change, before,
     after`` where ``change`` is ``verdict`` (the verdict differs) or ``value`` (same verdict,
     the value moved by more than the claim's tolerance)."""
-    df = history[(history["engine"] == engine) & (history["profile"] == profile)]
+    df = history[
+        (history["engine"] == engine) & (history["profile"] == profile) & (history["claim"] != "*")
+    ]
     out = []
     if df.empty:
         return pd.DataFrame(
             columns=["from_version", "to_version", "claim", "change", "before", "after"]
         )
     latest = df.sort_values("accepted_utc").groupby(["engine_version", "claim"]).tail(1)
-    versions = sorted(latest["engine_version"].unique(), key=_version_key)
+    versions = version_order(latest["engine_version"].unique())
     for a, b in zip(versions, versions[1:], strict=False):
         left = latest[latest["engine_version"] == a].set_index("claim")
         right = latest[latest["engine_version"] == b].set_index("claim")
