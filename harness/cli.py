@@ -355,6 +355,22 @@ def _cmd_contact_study(args) -> int:
         raise _stopped_writing(out, exc) from None
 
 
+def _versions_arg(text: str) -> list[str]:
+    versions = [v.strip() for v in text.split(",") if v.strip()]
+    if not versions:
+        raise argparse.ArgumentTypeError("names no version")
+    return versions
+
+
+def _cmd_drift(args) -> int:
+    from suctionbench.harness.drift import drift
+
+    out = Path(args.out)
+    _usable_out_dir(out)
+    results = drift(args.engine, args.versions, args.profile, out, workers=args.workers)
+    return EXIT_OK if any(r.status == "ok" for r in results) else EXIT_ENGINE
+
+
 def _add_execution_args(
     parser,
     default_engines: tuple[str, ...] | None = None,
@@ -509,6 +525,30 @@ def build_parser() -> argparse.ArgumentParser:
     _add_execution_args(rep, REPRODUCE_ENGINES, default_out="results/runs/reproduce-<profile>")
     _add_perturbation_arg(rep)
     rep.set_defaults(func=_cmd_reproduce)
+
+    dft = sub.add_parser(
+        "drift",
+        help="run a profile under other releases of one engine (each in its own environment "
+        "from PyPI) and record what moved",
+    )
+    dft.add_argument("--engine", choices=tuple(ENGINES), required=True, help="the engine")
+    dft.add_argument(
+        "--versions",
+        type=_versions_arg,
+        required=True,
+        metavar="V1,V2,...",
+        help="comma-separated releases of the engine's PyPI distribution",
+    )
+    dft.add_argument(
+        "--profile", choices=("quick", "paper", "ci"), default="ci", help="the profile run"
+    )
+    dft.add_argument(
+        "--workers", type=_workers_arg, default=None, help="worker processes (default: all cores)"
+    )
+    dft.add_argument(
+        "--out", default="results/drift", help="environments, runs and what moved go here"
+    )
+    dft.set_defaults(func=_cmd_drift)
 
     study = sub.add_parser(
         "contact-study",
