@@ -741,6 +741,13 @@ def metric_row(
     """One ``baseline.<experiment>.<metric>`` row: `new` against the accepted value, within
     ``max(tolerance_abs, tolerance_rel |old|, the ensemble's spread tolerance)``."""
     raw = baseline.get("metrics", {}).get(experiment, {}).get(engine, {}).get(metric)
+    absent = sensitivity.absent_in(baseline, experiment, engine, metric)
+    if new is None and absent:
+        runs = int((baseline.get("sensitivity") or {}).get("runs", 1))
+        return _baseline_row(
+            experiment, metric, engine, _decode(raw), None, None, "pass", str(source),
+            f"not computed in this run, nor in {absent} of the {runs} runs 1 um apart",
+        )  # fmt: skip
     spread_tol, spread = sensitivity.metric_tolerance(baseline, experiment, engine, metric)
     resolution = _resolution_of(baseline, experiment, engine, metric)
     return _metric_row(

@@ -17,6 +17,8 @@ which changes the arithmetic and nothing physical), and it stores what the membe
   regressed, so ``check`` accepts any verdict the ensemble gave and labels the row with its
   pass frequency (`describe`); its metric stays gated by its spread.
 - ``discrimination``: the rows whose held-and-failed-under-control status differs.
+- ``metric_absent``: metrics the nominal run computed and some members did not (one that
+  exists only when a region crosses a threshold); a run without it is not a regression.
 
 Why twice the largest deviation: of n runs drawn from the same distribution, the chance that
 an unseen run exceeds the largest of them is 1 / (n + 1), a quarter with three members. The
@@ -40,6 +42,7 @@ from suctionbench.harness.trials.perturbation import START_PERTURBATION_M
 __all__ = [
     "FREQUENCY_P_VALUE",
     "SPREAD_FACTOR",
+    "absent_in",
     "describe",
     "frequency_p_value",
     "measure",
@@ -81,6 +84,7 @@ def measure(
         moved.
     """
     spread: dict[str, dict[str, dict[str, float]]] = {}
+    absent: dict[str, dict[str, dict[str, int]]] = {}
     for experiment, per_engine in nominal.metrics.items():
         for engine, values in per_engine.items():
             base = scalar_metrics(values)
@@ -89,6 +93,7 @@ def measure(
                 if old is None:
                     continue
                 deviations = []
+                missing = 0
                 for member in members:
                     new = _finite(
                         scalar_metrics(member.metrics.get(experiment, {}).get(engine, {})).get(
@@ -97,9 +102,13 @@ def measure(
                     )
                     if new is not None:
                         deviations.append(abs(new - old))
+                    else:
+                        missing += 1
                 largest = max(deviations, default=0.0)
                 if largest > 0.0:
                     spread.setdefault(experiment, {}).setdefault(engine, {})[metric] = largest
+                if missing:
+                    absent.setdefault(experiment, {}).setdefault(engine, {})[metric] = missing
     verdicts: dict[tuple[str, str], Counter] = {}
     held: dict[tuple[str, str], list[bool | None]] = {}
     for report in (nominal, *members):
@@ -128,6 +137,7 @@ def measure(
         "members": list(names),
         "spread_factor": SPREAD_FACTOR,
         "metric_spread": spread,
+        "metric_absent": absent,
         "verdicts": unstable,
         "discrimination": discrimination,
     }
@@ -151,6 +161,14 @@ def metric_tolerance(
         return 0.0, 0.0
     factor = _finite(section.get("spread_factor")) or SPREAD_FACTOR
     return factor * spread, spread
+
+
+def absent_in(baseline: Mapping[str, Any], experiment: str, engine: str, metric: str) -> int:
+    """In how many of the ensemble's perturbed runs the metric was not computed (a metric
+    that exists only when, say, a gain crosses a threshold); 0 when it always was."""
+    section = _section(baseline)
+    per = ((section.get("metric_absent") or {}).get(experiment) or {}).get(engine) or {}
+    return int(per.get(metric, 0))
 
 
 def unstable_verdicts(baseline: Mapping[str, Any]) -> dict[tuple[str, str], dict[str, int]]:

@@ -138,3 +138,31 @@ def test_several_runs_gate_an_unstable_verdict_on_how_often_it_passes(tmp_path):
     assert report.exit_code == 1
     fine = check_run(nominal, baselines_dir=out, repeats=members[:3])
     assert rows_of(fine, f"baseline.frequency.{GAIN}")["mujoco"].verdict == "pass"
+
+
+class _Scored:
+    """What `measure` reads of a report: its metrics and claim rows."""
+
+    def __init__(self, metrics):
+        self.metrics = metrics
+
+    def claim_rows(self):
+        return []
+
+
+def test_a_metric_some_members_do_not_compute_is_no_regression_when_absent():
+    from suctionbench.harness.scoring.baseline import metric_row
+    from suctionbench.harness.scoring.sensitivity import measure
+
+    nominal = _Scored({"mass_sweep": {"pybullet": {"threshold_kg": 0.1, "area_m2": 0.02}}})
+    members = [
+        _Scored({"mass_sweep": {"pybullet": {"area_m2": 0.02}}}),
+        _Scored({"mass_sweep": {"pybullet": {"threshold_kg": 0.1, "area_m2": 0.02}}}),
+    ]
+    section = measure(nominal, members, ["p1", "p2"])
+    assert section["metric_absent"] == {"mass_sweep": {"pybullet": {"threshold_kg": 1}}}
+    baseline = {"metrics": {"mass_sweep": {"pybullet": {"threshold_kg": 0.1, "area_m2": 0.02}}}}
+    baseline["sensitivity"] = section
+    absent = metric_row(baseline, "mass_sweep", "pybullet", "threshold_kg", None)
+    assert absent.verdict == "pass" and "nor in 1 of the 3 runs" in absent.note
+    assert metric_row(baseline, "mass_sweep", "pybullet", "area_m2", None).verdict == "fail"
