@@ -16,6 +16,7 @@ from suctionbench.harness.scoring.report.canvas import _DPI
 from suctionbench.harness.scoring.report.fig_regions import draw_regions
 from suctionbench.harness.scoring.rows import score_run
 from suctionbench.harness.scoring.run_data import load_run
+from suctionbench.harness.scoring.truncation import truncated_conditions
 
 __all__ = ["REGIONS_FIGURE", "acquisition_summary"]
 
@@ -45,10 +46,7 @@ def acquisition_summary(run_dir: str | Path) -> list[str]:
         cells = []
         for condition in data.params.get("conditions", []):
             area = m.get(_AREA_KEYS.get(condition, ""))
-            cut = any(
-                k.startswith(f"region_truncated{{condition={condition},") and v
-                for k, v in m.items()
-            )
+            cut = condition in truncated_conditions(m)
             if area is not None:
                 cells.append(f"{condition} {area * 1e4:.4g} cm²")
             elif cut:

@@ -40,6 +40,16 @@ def _parse(key: str) -> dict[str, Any]:
     return out
 
 
+def truncated_conditions(metrics: Mapping[str, Any]) -> set[str]:
+    """The conditions with a slice whose region touches the grid's edge, read from one
+    engine's metrics (the ``region_truncated{...}`` flags `apply` sets)."""
+    return {
+        str(_parse(key).get("condition"))
+        for key, value in metrics.items()
+        if key.startswith(f"{FLAG}{{") and value
+    }
+
+
 def truncated_slices(df: pd.DataFrame) -> list[dict[str, Any]]:
     """Every slice of one engine's acquisition table, with whether its region is truncated.
 

@@ -34,6 +34,7 @@ from suctionbench.harness.scoring.report.common import (
 )
 from suctionbench.harness.scoring.rows import CheckReport
 from suctionbench.harness.scoring.run_data import RunData
+from suctionbench.harness.scoring.truncation import truncated_conditions
 
 _OUTCOME_COLORS = (
     ("power_grasp", "#1f5fbf"),
@@ -168,10 +169,7 @@ def draw_regions(
                     )
             key = {"no_hydro": "area_none_m2"}.get(condition, f"area_{condition}_m2")
             area = metrics.get(engine, {}).get(key)
-            cut = any(
-                k.startswith(f"region_truncated{{condition={condition},") and v
-                for k, v in metrics.get(engine, {}).items()
-            )
+            cut = condition in truncated_conditions(metrics.get(engine, {}))
             area_text = (
                 "area: the region touches the grid's edge"
                 if area is None and cut
