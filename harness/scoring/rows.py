@@ -201,6 +201,17 @@ class CheckReport:
             out["required_fail"] += int(r.blocks)
         return out
 
+    def paper_counts_by_engine(self) -> dict[str, dict[str, int]]:
+        """Engine -> `counts` of its ``paper_result`` rows (the headline's per-engine table)."""
+        engines = sorted({r.engine for r in self.claim_rows("paper_result")})
+        return {
+            engine: CheckReport(
+                run=self.run,
+                rows=[r for r in self.claim_rows("paper_result") if r.engine == engine],
+            ).counts()
+            for engine in engines
+        }
+
     def claim_rows(self, evidence: str | None = None) -> list[CheckRow]:
         """The claim rows (no baseline rows), of one kind of evidence or all."""
         return [

@@ -42,20 +42,13 @@ def _drifted(report: CheckReport) -> list[CheckRow]:
 
 def summary_text(report: CheckReport, report_path: str, check_path: str) -> tuple[str, int]:
     """``(the summary, the exit code)`` of a finished reproduce run (module docstring)."""
-    rows = report.claim_rows("paper_result")
-    engines = sorted({r.engine for r in rows})
     header = f"{'engine':<10} {'held+discr.':>11} {'held other':>10} {'fail':>5} {'not run':>7}"
     lines = ["", "Paper results per engine (held+discr.: holds, and fails under its control)"]
     lines += [header + f" {'unstable':>8}", "-" * (len(header) + 9)]
-    for engine in engines:
-        mine = [r for r in rows if r.engine == engine]
-        held = [r for r in mine if r.verdict == "pass"]
-        discr = sum(r.discriminating is True and not r.unstable for r in held)
+    for engine, c in report.paper_counts_by_engine().items():
         lines.append(
-            f"{engine:<10} {discr:>11} {len(held) - discr:>10} "
-            f"{sum(r.verdict == 'fail' for r in mine):>5} "
-            f"{sum(r.verdict == 'not_run' for r in mine):>7} "
-            f"{sum(bool(r.unstable) for r in mine):>8}"
+            f"{engine:<10} {c['discriminating']:>11} {c['pass'] - c['discriminating']:>10} "
+            f"{c['fail']:>5} {c['not_run']:>7} {c['unstable']:>8}"
         )
     lines.append("")
     changed = changed_verdicts(report)

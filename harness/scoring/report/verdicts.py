@@ -23,23 +23,16 @@ def _count_text(c: dict[str, int]) -> str:
 def discrimination_table(report: CheckReport) -> list[str]:
     """Per engine: paper results that hold and fail under their control (the evidence), that
     hold under it too, that fail, and that are not run."""
-    engines = sorted({r.engine for r in report.claim_rows("paper_result")})
     lines = [
         "| engine | held, discriminating | held under the control too | held, unstable or "
         "control not scored | fail | not run | of all these, unstable |",
         "|---|---|---|---|---|---|---|",
     ]
-    for engine in engines:
-        rows = [r for r in report.claim_rows("paper_result") if r.engine == engine]
-        held = [r for r in rows if r.verdict == "pass"]
-        yes = sum(r.discriminating is True and not r.unstable for r in held)
-        no = sum(r.discriminating is False and not r.unstable for r in held)
-        fail = sum(r.verdict == "fail" for r in rows)
-        not_run = sum(r.verdict == "not_run" for r in rows)
-        unstable = sum(bool(r.unstable) for r in rows)
+    for engine, c in report.paper_counts_by_engine().items():
+        yes, no = c["discriminating"], c["non_discriminating"]
         lines.append(
-            f"| {engine} | {yes} | {no} | {len(held) - yes - no} | {fail} | {not_run} | "
-            f"{unstable} |"
+            f"| {engine} | {yes} | {no} | {c['pass'] - yes - no} | {c['fail']} | "
+            f"{c['not_run']} | {c['unstable']} |"
         )
     return lines
 
