@@ -22,6 +22,7 @@ from typing import Any
 import pandas as pd
 
 from suctionbench.harness.paths import REPO_DIR
+from suctionbench.harness.scoring.baseline import _engine_versions
 from suctionbench.harness.scoring.rows import CheckReport
 
 __all__ = [
@@ -49,12 +50,7 @@ def _run_facts(report: CheckReport) -> dict[str, dict[str, Any]]:
         git = info.get("git") if isinstance(info.get("git"), dict) else {}
         meta = info.get("metadata") if isinstance(info.get("metadata"), dict) else {}
         experiment = meta.get("experiment") if isinstance(meta.get("experiment"), dict) else {}
-        versions: dict[str, str] = {}
-        if data.table is not None and {"engine", "engine_version"} <= set(data.table.columns):
-            for engine, version in zip(
-                data.table["engine"], data.table["engine_version"], strict=True
-            ):
-                versions.setdefault(str(engine), str(version))
+        versions = _engine_versions(data.table)
         commit = str(git.get("commit") or "")[:12]
         out[name] = {
             "commit": commit + ("+dirty" if git.get("dirty") and commit else ""),
