@@ -82,6 +82,24 @@ def _package_link(out: Path) -> Path:
     return pkg
 
 
+_PREFLIGHT = (
+    "import sys; from suctionbench.adapters import make_adapter; "
+    "print(make_adapter(sys.argv[1]).engine_version())"
+)
+
+
+def _adapter_loads(python: Path, engine: str, env: dict[str, str]) -> str:
+    """Empty when the environment's engine imports and the adapter reads its version; else why
+    not, in one line (pybullet 3.2.6's wheel, built against numpy 1.x, does not import under
+    the pinned numpy 2: "ImportError: numpy.core.multiarray failed to import")."""
+    done = subprocess.run(
+        [str(python), "-c", _PREFLIGHT, engine], capture_output=True, text=True, env=env
+    )
+    if done.returncode == 0:
+        return ""
+    return f"the adapter does not load: {_last_line(done.stderr)}"
+
+
 def run_version(
     engine: str, version: str, profile: str, out: Path, workers: int | None = None
 ) -> DriftResult:
@@ -91,6 +109,9 @@ def run_version(
         return DriftResult(engine, version, "unsupported", None, why)
     run_dir = out / "runs" / f"{engine}-{version}"
     env = {**os.environ, "PYTHONPATH": str(_package_link(out))}
+    why = _adapter_loads(python, engine, env)
+    if why:
+        return DriftResult(engine, version, "unsupported", None, why)
     cmd = [
         str(python), "-m", "suctionbench.harness.cli", "reproduce", "--profile", profile,
         "--engines", engine, "--out", str(run_dir),
@@ -149,13 +170,26 @@ def drift(
         what = f"{rows} rows" if result.status == "ok" else f"unsupported: {result.note}"
         print(f"{engine} {version}: {what}")
         results.append(result)
-    moved = what_moved(read_history(history), engine, profile)
+    baseline = _pinned_baseline(profile)
+    moved = what_moved(read_history(history), engine, profile, baseline)
     path = out / f"{engine}_moved.csv"
     moved.to_csv(path, index=False)
     print(f"what moved between adjacent {engine} versions: {path} ({len(moved)} rows)")
     figure = drift_figure(read_history(history), engine, profile, out / f"{engine}_claims.png")
     print(f"figure: {figure}")
     return results
+
+
+def _pinned_baseline(profile: str) -> dict | None:
+    """The profile's accepted baseline (its ensemble's noise), None when there is none."""
+    from suctionbench.harness.scoring.baseline import (
+        DEFAULT_BASELINES_DIR,
+        baseline_path,
+        load_baseline,
+    )
+
+    path = baseline_path(DEFAULT_BASELINES_DIR, profile)
+    return load_baseline(path) if path.is_file() else None
 
 
 def drift_figure(history, engine: str, profile: str, path: Path) -> Path:

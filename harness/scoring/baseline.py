@@ -47,9 +47,11 @@ __all__ = [
     "compare_baseline",
     "compare_rows",
     "compare_verdicts",
+    "apply_noise_allowance",
     "machine_description",
     "metric_row",
     "expected_failure_rows",
+    "held_out",
     "load_baseline",
     "version_mismatches",
     "write_baseline",
@@ -269,12 +271,116 @@ def write_baseline(
         "resolutions": resolutions,
     }
     if members:
-        body["sensitivity"] = sensitivity.measure(
-            report, member_reports, [_describe_run(m.path) for m in members]
-        )
+        names = [_describe_run(m.path) for m in members]
+        body["sensitivity"] = sensitivity.measure(report, member_reports, names)
+        body["sensitivity"]["held_out"] = held_out(body, report, member_reports, names, published)
     out_path.parent.mkdir(parents=True, exist_ok=True)
     out_path.write_text(json.dumps(body, indent=1, sort_keys=False, allow_nan=False) + "\n")
     return out_path
+
+
+def held_out(
+    body: Mapping[str, Any],
+    report: CheckReport,
+    member_reports: Sequence[CheckReport],
+    names: Sequence[str],
+    published: PublishedResults,
+) -> dict[str, Any]:
+    """How often the gate fails a run it never saw, measured on the ensemble itself.
+
+    Each member in turn is left out: the baseline is accepted from the nominal run and the
+    other members (`sensitivity.measure`), and the left-out member is checked against it as
+    ``check --ci`` would (changed verdicts, missing rows and controls, metrics beyond their
+    tolerance). A member that fails is a run 1 µm away, with nothing physical changed, that
+    this ensemble size would have rejected: the fraction of them estimates the chance that a
+    fresh runner meets a false failure with one member fewer than the baseline has.
+
+    Returns:
+        ``{"members": n, "failing_members": k, "failing_rows": {member: ["row@engine", ...]}}``
+        (only the members that failed are listed).
+    """
+    failing: dict[str, list[str]] = {}
+    counts: list[int] = []
+    stakes: list[int] = []
+    for i, (member, name) in enumerate(zip(member_reports, names, strict=True)):
+        others = [m for j, m in enumerate(member_reports) if j != i]
+        reduced = {**body, "sensitivity": sensitivity.measure(report, others, [])}
+        copy = CheckReport(run=member.run, rows=list(member.rows), metrics=member.metrics)
+        rows = compare_verdicts(reduced, copy)
+        rows += compare_rows(reduced, copy, published)
+        rows += compare_baseline(reduced, copy, strict=True)
+        blocking = [r for r in rows if r.blocks]
+        counts.append(sum(sensitivity.rounding_can_explain(r.claim, r.metric) for r in blocking))
+        stakes.append(_rows_at_stake(reduced, CheckReport(run=copy.run, rows=copy.rows + rows)))
+        if blocking:
+            failing[name] = sorted({f"{r.claim}@{r.engine}" for r in blocking})
+    rate = sum(counts) / len(counts) if counts else 0.0
+    return {
+        "members": len(member_reports),
+        "failing_members": len(failing),
+        "failing_rows": failing,
+        "counts": counts,
+        "rate": rate,
+        "rows_at_stake": sum(stakes) / len(stakes) if stakes else 0.0,
+        "allowance": sensitivity.noise_allowance(rate),
+    }
+
+
+def _rows_at_stake(baseline: Mapping[str, Any], report: CheckReport) -> int:
+    """The rows of a checked report that rounding could make fail: its metric rows against
+    the baseline and its claim rows with an accepted verdict."""
+    accepted = _accepted(baseline)
+    metrics = sum(
+        1
+        for r in report.rows
+        if r.claim.startswith("baseline.")
+        and not r.claim.startswith(("baseline.verdict.", "baseline.control."))
+        and sensitivity.rounding_can_explain(r.claim, r.metric)
+    )
+    return metrics + sum(1 for r in report.claim_rows() if (r.claim, r.engine) in accepted)
+
+
+def apply_noise_allowance(baseline: Mapping[str, Any], report: CheckReport) -> int | None:
+    """Marks the failing rows that rounding can explain as ``noise`` when there are no more
+    of them than rounding alone gives (`sensitivity.noise_allowance` at the held-out members'
+    rate, scaled to the rows this run puts at stake: a run of one experiment gets that
+    experiment's share); the claim row of a changed verdict goes with its
+    ``baseline.verdict`` row. Returns the allowance, None when the baseline has no held-out
+    measurement (every failing row then fails ``check``)."""
+    held = (baseline.get("sensitivity") or {}).get("held_out") or {}
+    rate, stake = held.get("rate"), held.get("rows_at_stake")
+    if not isinstance(rate, int | float) or not isinstance(stake, int | float) or stake <= 0:
+        return None
+    at_stake = _rows_at_stake(baseline, report)
+    allowance = sensitivity.noise_allowance(rate * at_stake / stake)
+    noisy = [
+        i
+        for i, r in enumerate(report.rows)
+        if r.blocks and sensitivity.rounding_can_explain(r.claim, r.metric)
+    ]
+    if not noisy or len(noisy) > allowance:
+        if noisy:
+            report.notes.append(
+                f"{len(noisy)} rows beyond their tolerance or changed: more than the "
+                f"{allowance} of {at_stake} that rounding alone gives (p < "
+                f"{sensitivity.FREQUENCY_P_VALUE:g}), so each of them fails"
+            )
+        return allowance
+    counts = held.get("counts") or []
+    why = (
+        f"one of {len(noisy)} of {at_stake} rows beyond tolerance; rounding alone gives up to "
+        f"{allowance} (runs 1 um apart, each left out of the ensemble, failed "
+        f"{', '.join(str(c) for c in counts)} of {stake:.0f})"
+    )
+    changed = set()
+    for i in noisy:
+        row = report.rows[i] = CheckRow(**{**asdict(report.rows[i]), "noise": why})
+        if row.claim.startswith("baseline.verdict."):
+            changed.add((row.claim.removeprefix("baseline.verdict."), row.engine))
+    for i, r in enumerate(report.rows):
+        if (r.claim, r.engine) in changed and r.blocks:
+            report.rows[i] = CheckRow(**{**asdict(r), "noise": why})
+    return allowance
 
 
 def _seeds(run: RunData) -> set[int]:

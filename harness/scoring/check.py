@@ -34,6 +34,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import re
 import sys
 from collections.abc import Mapping, Sequence
 from pathlib import Path
@@ -50,6 +51,7 @@ from suctionbench.harness.scoring.baseline import (
     MissingReasonError,
     _baseline_row,
     accept_command,
+    apply_noise_allowance,
     baseline_path,
     compare_baseline,
     compare_rows,
@@ -153,6 +155,7 @@ def check_run(
     report.rows += compare_verdicts(baseline, report, path, skip=mismatches)
     report.rows += compare_rows(baseline, report, published, path, skip=mismatches)
     report.rows += compare_baseline(baseline, report, path, strict=ci_only)
+    apply_noise_allowance(baseline, report)
     if repeats:
         others = [score_run(load_run(r), published, ci_only=ci_only) for r in repeats]
         report.rows += frequency_rows(baseline, [report, *others], path)
@@ -162,7 +165,24 @@ def check_run(
             f"engine versions differ from {path} ({', '.join(changes)}): re-accept with "
             f"`{accept_command(run.path)}`, which rewrites the baseline and records the versions"
         )
+        for engine, versions in sorted(_version_pairs(mismatches).items()):
+            report.notes.append(
+                f"what the {engine} upgrade moved, claim by claim: `suctionbench drift --engine "
+                f"{engine} --versions {','.join(versions)} --profile {run.profile or 'ci'}`"
+            )
     return report
+
+
+def _version_pairs(mismatches: Mapping[tuple[str, str], tuple[Any, Any]]) -> dict[str, list[str]]:
+    """Engine -> the baseline's and this run's versions of it, for the drift command."""
+    out: dict[str, list[str]] = {}
+    for (_, engine), (then, now) in mismatches.items():
+        for version in (then, now):
+            # "pybullet 3.2.7 (API 202010061)": the release is the first dotted number
+            found = re.search(r"\d+(?:\.\d+)+", str(version or ""))
+            if found and found.group(0) not in out.setdefault(engine, []):
+                out[engine].append(found.group(0))
+    return {engine: versions for engine, versions in out.items() if len(versions) > 1}
 
 
 def frequency_rows(
@@ -216,8 +236,10 @@ _HEADER = (
 def _cells(r: CheckRow) -> tuple[str, ...]:
     flags = ",".join(f for f, on in (("req", r.required), ("cal", r.calibrated)) if on)
     status = r.status.upper().replace("NOT_RUN", "NOT RUN")
-    note = f"expected failure: {r.known}" if r.status == "xfail" else r.note
-    if r.status == "xfail" and r.note:
+    note = {"xfail": f"expected failure: {r.known}", "noise": f"noise: {r.noise}"}.get(
+        r.status, r.note
+    )
+    if r.status in ("xfail", "noise") and r.note:
         note += f" ({r.note})"
     if r.unstable and r.unstable not in note:
         note = f"{r.unstable}; {note}" if note else r.unstable
@@ -241,6 +263,8 @@ def _summary(c: Mapping[str, int], controls: bool = False) -> str:
         text = f"{c['pass']} pass, {c['fail']} fail, {c['not_run']} not run"
     if c["xfail"]:
         text += f" ({c['xfail']} expected failures)"
+    if c["noise"]:
+        text += f" ({c['noise']} within the noise allowance)"
     return text
 
 
@@ -299,7 +323,9 @@ def format_table(report: CheckReport, all_baseline_rows: bool = False) -> str:
     c = report.counts()
     out.append(
         f"{len(report.rows)} rows: {c['pass']} pass, {c['fail']} fail, {c['not_run']} not run, "
-        f"{c['xfail']} expected failures; {c['required_fail']} required rows failing -> "
+        f"{c['xfail']} expected failures"
+        + (f", {c['noise']} within the noise allowance" if c["noise"] else "")
+        + f"; {c['required_fail']} required rows failing -> "
         f"{'FAIL' if report.exit_code else 'OK'}"
     )
     return "\n".join(out) + "\n"
@@ -408,6 +434,18 @@ def run_accept(
         for claim, per_engine in sorted(sens["verdicts"].items()):
             for engine, counts in sorted(per_engine.items()):
                 print(f"  unstable {claim}@{engine}: {counts}", file=stdout)
+        out = sens.get("held_out")
+        if out:
+            print(
+                f"  each member left out and checked against the others: "
+                f"{out['failing_members']} of {out['members']} fail rows "
+                f"({', '.join(str(c) for c in out.get('counts', []))} of "
+                f"{out.get('rows_at_stake', 0):.0f}); noise allowance {out.get('allowance')} rows "
+                f"for a whole run",
+                file=stdout,
+            )
+            for member, rows in sorted(out["failing_rows"].items()):
+                print(f"  left out {member}: {', '.join(rows)}", file=stdout)
     for entry in data["expected_failures"]:  # read them: a kept reason may have gone stale
         measured = entry["simulated"]
         measured = _num(measured) if isinstance(measured, float | int) else str(measured or "-")

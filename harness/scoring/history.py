@@ -16,6 +16,7 @@ verdict changed, and the values that moved by more than the claim's tolerance.
 from __future__ import annotations
 
 import datetime as _dt
+from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
 
@@ -28,6 +29,7 @@ from suctionbench.harness.scoring.rows import CheckReport
 __all__ = [
     "COLUMNS",
     "HISTORY_PATH",
+    "MOVED_COLUMNS",
     "append_history",
     "history_rows",
     "read_history",
@@ -121,19 +123,36 @@ def _version_key(version: str) -> tuple:
         return (1, text)
 
 
-def what_moved(history: pd.DataFrame, engine: str, profile: str = "ci") -> pd.DataFrame:
+MOVED_COLUMNS = ("from_version", "to_version", "claim", "change", "before", "after", "noise")
+
+
+def what_moved(
+    history: pd.DataFrame,
+    engine: str,
+    profile: str = "ci",
+    baseline: Mapping[str, Any] | None = None,
+) -> pd.DataFrame:
     """Between each pair of adjacent versions of `engine` (the latest accepted rows of each,
     one profile and contact setting): ``from_version, to_version, claim, change, before,
-    after`` where ``change`` is ``verdict`` (the verdict differs) or ``value`` (same verdict,
-    the value moved by more than the claim's tolerance)."""
+    after, noise`` where ``change`` is ``verdict`` (the verdict differs) or ``value`` (same
+    verdict, the value moved by more than its tolerance).
+
+    With the profile's `baseline` the comparison knows the rounding noise its sensitivity
+    ensemble measured (`harness.scoring.sensitivity`): a value must move by more than the
+    claim's tolerance *and* the metric's tolerance in the baseline (twice its spread among
+    runs 1 µm apart, one step of what its sampling resolves), and a verdict change of a claim
+    whose verdict flips in the ensemble, or that either version's row marks unstable, says so
+    in ``noise`` (``unstable``): one run of each version cannot tell it from rounding."""
+    from suctionbench.harness.scoring import sensitivity
+    from suctionbench.harness.scoring.baseline import _resolution_of
+
     df = history[
         (history["engine"] == engine) & (history["profile"] == profile) & (history["claim"] != "*")
     ]
     out = []
     if df.empty:
-        return pd.DataFrame(
-            columns=["from_version", "to_version", "claim", "change", "before", "after"]
-        )
+        return pd.DataFrame(columns=list(MOVED_COLUMNS))
+    flipping = sensitivity.unstable_verdicts(baseline or {})
     latest = df.sort_values("accepted_utc").groupby(["engine_version", "claim"]).tail(1)
     versions = version_order(latest["engine_version"].unique())
     for a, b in zip(versions, versions[1:], strict=False):
@@ -142,12 +161,26 @@ def what_moved(history: pd.DataFrame, engine: str, profile: str = "ci") -> pd.Da
         for claim in sorted(set(left.index) & set(right.index)):
             x, y = left.loc[claim], right.loc[claim]
             if x["verdict"] != y["verdict"]:
-                out.append((a, b, claim, "verdict", x["verdict"], y["verdict"]))
+                unstable = (
+                    (claim, engine) in flipping or _true(x["unstable"]) or _true(y["unstable"])
+                )
+                noise = "unstable" if unstable else ""
+                out.append((a, b, claim, "verdict", x["verdict"], y["verdict"], noise))
                 continue
             tol = x["tolerance"]
             if pd.notna(x["simulated"]) and pd.notna(y["simulated"]) and pd.notna(tol):
-                if abs(float(y["simulated"]) - float(x["simulated"])) > float(tol):
-                    out.append((a, b, claim, "value", x["simulated"], y["simulated"]))
-    return pd.DataFrame(
-        out, columns=["from_version", "to_version", "claim", "change", "before", "after"]
-    )
+                allowed = float(tol)
+                if baseline is not None and isinstance(x["metric"], str):
+                    experiment = claim.split(".", 1)[0]
+                    spread_tol, _ = sensitivity.metric_tolerance(
+                        baseline, experiment, engine, x["metric"]
+                    )
+                    resolution = _resolution_of(baseline, experiment, engine, x["metric"])
+                    allowed = max(allowed, spread_tol, resolution)
+                if abs(float(y["simulated"]) - float(x["simulated"])) > allowed:
+                    out.append((a, b, claim, "value", x["simulated"], y["simulated"], ""))
+    return pd.DataFrame(out, columns=list(MOVED_COLUMNS))
+
+
+def _true(value: Any) -> bool:
+    return str(value).strip().lower() in ("true", "1")

@@ -75,6 +75,10 @@ class CheckRow:
         unstable: Where the baseline's ensemble of runs 1 µm apart saw this verdict flip, its
             pass frequency (`harness.scoring.sensitivity.describe`); "" otherwise. Any
             verdict the ensemble gave is accepted: one run cannot tell a regression.
+        noise: Where this baseline row (or the claim row of a changed verdict) fails, but
+            the run has no more such rows than rounding alone gives (the baseline's noise
+            allowance, `harness.scoring.sensitivity.noise_allowance`), why; "" otherwise.
+            Such a row is listed and does not fail ``check``.
     """
 
     claim: str
@@ -98,6 +102,7 @@ class CheckRow:
     control_verdict: str = ""
     control_simulated: float | None = None
     unstable: str = ""
+    noise: str = ""
 
     @property
     def discriminating(self) -> bool | None:
@@ -109,13 +114,20 @@ class CheckRow:
 
     @property
     def status(self) -> str:
-        """``verdict``, or ``xfail`` for a failed or not-run row the baseline expects."""
-        return "xfail" if self.known and self.verdict != "pass" else self.verdict
+        """``verdict``; ``xfail`` for a failed or not-run row the baseline expects, ``noise``
+        for one within the baseline's noise allowance."""
+        if self.verdict == "pass":
+            return self.verdict
+        if self.known:
+            return "xfail"
+        return "noise" if self.noise else self.verdict
 
     @property
     def blocks(self) -> bool:
-        """Whether this row makes ``check`` fail: required, failed or not run, not expected."""
-        return self.required and self.verdict in ("fail", "not_run") and not self.known
+        """Whether this row makes ``check`` fail: required, failed or not run, neither
+        expected nor within the noise allowance."""
+        failed = self.verdict in ("fail", "not_run")
+        return self.required and failed and not self.known and not self.noise
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready dict; non-finite numbers become None (the note says so)."""
@@ -182,13 +194,14 @@ class CheckReport:
 
         Returns:
             ``pass``, ``fail``, ``not_run``; ``xfail`` (failed or not-run rows the baseline
-            expects, counted in ``fail`` / ``not_run`` as well), ``required_fail`` (rows
+            expects, counted in ``fail`` / ``not_run`` as well), ``noise`` (failed rows within
+            the baseline's noise allowance, counted in ``fail``), ``required_fail`` (rows
             that make ``check`` fail), ``unstable`` (rows whose verdict the baseline's
             ensemble saw flip, `CheckRow.unstable`), and of the passes that are not unstable,
             ``discriminating`` (failed under their control) and ``non_discriminating`` (held
             under it too): an unstable pass is evidence of neither.
         """
-        out = {"pass": 0, "fail": 0, "not_run": 0, "xfail": 0, "required_fail": 0}
+        out = {"pass": 0, "fail": 0, "not_run": 0, "xfail": 0, "noise": 0, "required_fail": 0}
         out.update(discriminating=0, non_discriminating=0, unstable=0)
         for r in self.rows:
             if evidence is not None and r.evidence != evidence:
@@ -198,6 +211,7 @@ class CheckReport:
             if r.discriminating is not None and not r.unstable:
                 out["discriminating" if r.discriminating else "non_discriminating"] += 1
             out["xfail"] += int(r.status == "xfail")
+            out["noise"] += int(r.status == "noise")
             out["required_fail"] += int(r.blocks)
         return out
 

@@ -19,6 +19,21 @@ which changes the arithmetic and nothing physical), and it stores what the membe
 - ``discrimination``: the rows whose held-and-failed-under-control status differs.
 - ``metric_absent``: metrics the nominal run computed and some members did not (one that
   exists only when a region crosses a threshold); a run without it is not a regression.
+- ``held_out``: each member checked against the baseline accepted without it
+  (`harness.scoring.baseline.held_out`): how many rows a run 1 µm away fails although
+  nothing physical changed, and from that the *noise allowance* (`noise_allowance`).
+
+Why an allowance: about 300 numbers and verdicts are gated, and a few of them move only in
+one run of several (a contact pop that sets a maximum, a boundary cell that flips once), so
+no finite ensemble bounds every one of them: with six runs, every member left out failed one
+to three rows. Each row is one test, and a run that fails a handful of several hundred tests
+is what rounding alone does. So the gate's false alarms are controlled as a family: a run
+fails when more rows leave their tolerance than rounding gives (a Poisson tail at
+``FREQUENCY_P_VALUE``, at the rate the held-out members show), or when any row fails that
+rounding cannot explain (a missing claim, changed flags, another engine version). The rows
+within the allowance are still listed, as ``noise``. A change that moves fewer rows than the
+allowance is not told apart from another runner's rounding; the mutations the gate is checked
+on move 11 to 36.
 
 Why twice the largest deviation: of n runs drawn from the same distribution, the chance that
 an unseen run exceeds the largest of them is 1 / (n + 1), a quarter with three members. The
@@ -47,6 +62,8 @@ __all__ = [
     "frequency_p_value",
     "measure",
     "metric_tolerance",
+    "noise_allowance",
+    "rounding_can_explain",
     "unstable_discrimination",
     "unstable_verdicts",
 ]
@@ -141,6 +158,48 @@ def measure(
         "verdicts": unstable,
         "discrimination": discrimination,
     }
+
+
+_STRUCTURAL_ROWS = (
+    "baseline.missing.",
+    "baseline.flags.",
+    "baseline.engine_version",
+    "baseline.frequency.",
+)
+_VERDICT_ROWS = ("baseline.verdict.", "baseline.control.")
+
+
+def rounding_can_explain(claim: str, metric: str) -> bool:
+    """Whether a failing baseline row of this kind can come from rounding alone: a metric
+    beyond its tolerance or not computed, a changed verdict, a control that no longer fails;
+    not a claim that is gone, changed flags, another engine version, or a whole experiment or
+    engine without metrics."""
+    if claim.startswith(_VERDICT_ROWS):
+        return True
+    if claim.startswith(_STRUCTURAL_ROWS) or not claim.startswith("baseline."):
+        return False
+    return metric != "*"
+
+
+def _poisson_tail(rate: float, k: int) -> float:
+    """P(X > k) for X ~ Poisson(rate)."""
+    term = math.exp(-rate)
+    below = term
+    for i in range(1, k + 1):
+        term *= rate / i
+        below += term
+    return max(0.0, 1.0 - below)
+
+
+def noise_allowance(rate: float, p_value: float = FREQUENCY_P_VALUE) -> int:
+    """How many rows a run may fail by rounding alone (module docstring): the smallest k that
+    a Poisson count at `rate` (the held-out members' mean, scaled to the rows the run puts at
+    stake) exceeds with probability below `p_value`. The rate is measured with one member
+    fewer than the baseline has, so it overstates the baseline's own."""
+    k = 0
+    while _poisson_tail(max(rate, 0.0), k) >= p_value:
+        k += 1
+    return k
 
 
 def _section(baseline: Mapping[str, Any]) -> Mapping[str, Any]:

@@ -3,7 +3,9 @@
 ``reproduce`` answers one question: did any verdict change against the profile's accepted
 baseline? It exits 1 when one did (a claim × engine whose verdict differs, a baselined row
 gone, its flags changed, a discriminating claim that no longer discriminates) and 0 otherwise.
-A metric that drifted within a verdict that held does not fail it: ``check`` reports the
+A verdict that changed within the baseline's noise allowance (no more rows than
+rounding alone gives, `harness.scoring.sensitivity`) does not fail it either; nor does a
+metric that drifted within a verdict that held: ``check`` reports the
 drift, and ``check --ci`` gates it. Per engine, the summary counts the paper results that hold
 and fail under their control (the evidence), those that hold otherwise, fail, are not run, and
 are unstable (`harness.scoring.sensitivity`).
@@ -26,8 +28,9 @@ say a number drifted)."""
 
 
 def changed_verdicts(report: CheckReport) -> list[CheckRow]:
-    """The failing rows that say a verdict differs from the accepted baseline's."""
-    return [r for r in report.rows if r.verdict == "fail" and r.claim.startswith(VERDICT_ROW_KINDS)]
+    """The failing rows that say a verdict differs from the accepted baseline's, beyond what
+    rounding alone gives (rows within the baseline's noise allowance are not among them)."""
+    return [r for r in report.rows if r.blocks and r.claim.startswith(VERDICT_ROW_KINDS)]
 
 
 def _drifted(report: CheckReport) -> list[CheckRow]:
@@ -38,6 +41,10 @@ def _drifted(report: CheckReport) -> list[CheckRow]:
         and r.claim.startswith("baseline.")
         and not r.claim.startswith(VERDICT_ROW_KINDS)
     ]
+
+
+def _noise(report: CheckReport) -> list[CheckRow]:
+    return [r for r in report.rows if r.status == "noise" and r.claim.startswith("baseline.")]
 
 
 def summary_text(report: CheckReport, report_path: str, check_path: str) -> tuple[str, int]:
@@ -66,6 +73,12 @@ def summary_text(report: CheckReport, report_path: str, check_path: str) -> tupl
     else:
         lines.append(f"every verdict as in {report.baseline}")
         code = 0
+    noise = _noise(report)
+    if noise:
+        lines.append(
+            f"{len(noise)} baseline rows changed within what rounding alone gives (the "
+            f"baseline's noise allowance; `check` lists them as NOISE)"
+        )
     for r in report.rows:
         if r.claim == "baseline.engine_version":
             lines.append(f"{r.engine}: {r.note.split(':')[0]}")

@@ -68,6 +68,8 @@ def test_another_engine_version_fails_ci_with_the_reaccept_line(tmp_path):
     assert len(lines) == 1
     assert "dart 1.0 -> 2.0" in lines[0]
     assert f"re-accept with `suctionbench check {upgraded} --accept`" in lines[0]
+    drift = "what the dart upgrade moved, claim by claim: `suctionbench drift --engine dart "
+    assert drift + "--versions 1.0,2.0 --profile ci`" in text
     row = rows_of(
         check_run(upgraded, ci_only=True, baselines_dir=baselines), "baseline.engine_version"
     )

@@ -29,3 +29,21 @@ def test_a_release_that_does_not_install_is_one_unsupported_row(tmp_path, capsys
     out = capsys.readouterr().out
     assert "mujoco 0.0.1: unsupported: does not install" in out
     assert (tmp_path / "drift" / "mujoco_moved.csv").is_file()
+
+
+def test_a_release_whose_engine_does_not_import_is_unsupported_in_one_line(tmp_path):
+    import os
+    import sys
+    from pathlib import Path
+
+    from suctionbench.harness.drift import _adapter_loads
+
+    env = dict(os.environ)
+    assert _adapter_loads(Path(sys.executable), "mujoco", env) == ""
+    # a wheel built against another numpy ABI fails at import, as pybullet 3.2.6's does
+    (tmp_path / "mujoco.py").write_text(
+        'raise ImportError("numpy.core.multiarray failed to import")\n', encoding="utf-8"
+    )
+    env["PYTHONPATH"] = os.pathsep.join([str(tmp_path), env.get("PYTHONPATH", "")])
+    why = _adapter_loads(Path(sys.executable), "mujoco", env)
+    assert why == "the adapter does not load: ImportError: numpy.core.multiarray failed to import"

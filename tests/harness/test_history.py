@@ -64,3 +64,42 @@ def test_accepting_into_another_file_leaves_the_shipped_history_alone(tmp_path):
         == 0
     )
     assert (HISTORY_PATH.read_bytes() if HISTORY_PATH.exists() else None) == before
+
+
+def test_what_moved_knows_the_rounding_noise_of_the_baseline_ensemble(tmp_path):
+    history = pd.concat(
+        [
+            _rows(tmp_path, "v1", "1.0", suction_rows=4),  # gain 33 %
+            _rows(tmp_path, "v2", "2.0", suction_rows=3),  # gain 0 %: fails
+        ]
+    )
+    history["profile"] = "ci"
+    plain = what_moved(history, "dart")
+    assert plain[plain["claim"] == GAIN]["noise"].tolist() == [""]
+    # an ensemble in which this verdict flipped, and whose spread covers the area's move
+    baseline = {
+        "sensitivity": {
+            "spread_factor": 2.0,
+            "verdicts": {GAIN: {"dart": {"pass": 2, "fail": 1}}},
+            "metric_spread": {"pvc_tube_grid": {"dart": {"area_drag_suction_m2": 1.0}}},
+        }
+    }
+    noisy = what_moved(history, "dart", baseline=baseline)
+    assert noisy[noisy["claim"] == GAIN]["noise"].tolist() == ["unstable"]
+
+
+def test_a_value_moves_only_beyond_the_ensembles_tolerance_too():
+    row = dict.fromkeys(COLUMNS, "")
+    row.update(profile="ci", engine="dart", claim=GAIN, metric="suction_gain_pct", verdict="pass")
+    history = pd.DataFrame(
+        [
+            {**row, "engine_version": "1.0", "accepted_utc": "t1", "simulated": 20.0,
+             "tolerance": 20.0},
+            {**row, "engine_version": "2.0", "accepted_utc": "t2", "simulated": 45.0,
+             "tolerance": 20.0},
+        ]
+    )  # fmt: skip
+    assert what_moved(history, "dart")["change"].tolist() == ["value"]  # 25 > 20
+    spread = {"pvc_tube_grid": {"dart": {"suction_gain_pct": 13.3}}}  # 2 x 13.3 = 26.6 > 25
+    baseline = {"sensitivity": {"spread_factor": 2.0, "metric_spread": spread}}
+    assert what_moved(history, "dart", baseline=baseline).empty

@@ -27,9 +27,14 @@ def _run(tmp_path, name, seed, suction_rows=4, no_hydro_rows=3):
 
 @pytest.fixture
 def baselines(tmp_path):
-    """Nominal run (4 suction rows) accepted with two members: one the same, one a row up."""
+    """Nominal run (4 suction rows) accepted with three members: one the same, two a row up
+    (so that each member left out is like one of the others: no noise allowance)."""
     nominal = _run(tmp_path, "nominal", 0)
-    members = [_run(tmp_path, "p1", 1), _run(tmp_path, "p2", 2, suction_rows=5)]
+    members = [
+        _run(tmp_path, "p1", 1),
+        _run(tmp_path, "p2", 2, suction_rows=5),
+        _run(tmp_path, "p2b", 22, suction_rows=5),
+    ]
     out = tmp_path / "baselines"
     write_baseline(nominal, out / "default.json", reasons=NO_SPEED, ensemble=members)
     return out
@@ -37,11 +42,11 @@ def baselines(tmp_path):
 
 def test_the_baseline_stores_each_metrics_largest_deviation_and_the_flipped_verdicts(baselines):
     stored = json.loads((baselines / "default.json").read_text())["sensitivity"]
-    assert stored["runs"] == 3 and stored["perturbation_m"] == 1e-6
+    assert stored["runs"] == 4 and stored["perturbation_m"] == 1e-6
     gain = stored["metric_spread"]["pvc_tube_grid"]["mujoco"]["suction_gain_pct"]
     assert gain == pytest.approx(100 * 25 / 15 - 100 * 20 / 15)  # 33.3 points
     assert "area_drag_m2" not in stored["metric_spread"]["pvc_tube_grid"]["mujoco"]
-    assert stored["verdicts"][GAIN]["mujoco"] == {"fail": 1, "pass": 2}
+    assert stored["verdicts"][GAIN]["mujoco"] == {"fail": 2, "pass": 2}
 
 
 def test_a_run_like_a_member_passes_and_its_flipped_verdict_is_labelled_unstable(
@@ -52,11 +57,11 @@ def test_a_run_like_a_member_passes_and_its_flipped_verdict_is_labelled_unstable
     assert report.exit_code == 0, format_table(report)
     gain = rows_of(report, GAIN)["mujoco"]
     assert gain.verdict == "fail" and gain.status == "xfail"
-    assert gain.unstable == "unstable: passes in 2 of 3 runs 1 um apart"
+    assert gain.unstable == "unstable: passes in 2 of 4 runs 1 um apart"
     metric = rows_of(report, GAIN_METRIC)["mujoco"]
     assert metric.verdict == "pass"
     assert metric.tolerance == pytest.approx(SPREAD_FACTOR * 100 * 5 / 15)
-    assert "unstable: passes in 2 of 3" in format_table(report)
+    assert "unstable: passes in 2 of 4" in format_table(report)
 
 
 def test_without_the_ensemble_the_same_run_fails(tmp_path):
@@ -110,7 +115,7 @@ def test_the_report_lists_the_unstable_verdicts_with_their_pass_frequency(tmp_pa
     text = write_report(unseen, baselines_dir=baselines).read_text(encoding="utf-8")
     section = text.split("## Unstable verdicts", 1)[1].split("\n## ", 1)[0]
     assert f"| `{GAIN}` | mujoco | paper result | fail |" in section
-    assert "passes in 2 of 3 runs 1 um apart" in section
+    assert "passes in 2 of 4 runs 1 um apart" in section
 
 
 

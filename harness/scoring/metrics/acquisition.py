@@ -21,6 +21,7 @@ from suctionbench.harness.scoring.metrics.common import (
     Series,
     _acq_setup,
     _finite,
+    _fmt,
     _peak,
     _put,
     _put_resolution,
@@ -298,6 +299,18 @@ def _slope(xs: Sequence[float], ys: Sequence[float]) -> float | None:
     return None if var == 0.0 else float(np.sum((x - x.mean()) * (y - y.mean())) / var)
 
 
+def _slope_resolution(xs: Sequence[float], step: float | None) -> float | None:
+    """The largest change of a least-squares slope over `xs` when one of its points moves by
+    `step` (one cell pair of a gain): ``step |x_i - mean| / sum (x - mean)^2``."""
+    if step is None or len(xs) < 2:
+        return None
+    mean = float(np.mean(xs))
+    spread = sum((x - mean) ** 2 for x in xs)
+    if spread <= 0.0:
+        return None
+    return step * max(abs(x - mean) for x in xs) / spread
+
+
 def _r2_line(xs: Sequence[float], ys: Sequence[float]) -> float | None:
     x, y = np.asarray(xs, dtype=float), np.asarray(ys, dtype=float)
     slope = _slope(x, y)
@@ -357,18 +370,22 @@ def _pump_sweep_metrics(df: pd.DataFrame, params: Mapping[str, Any]) -> Metrics:
     out: Metrics = {}
     if not table:
         return out
-    for scale, series in table.items():
-        _put(out, metric_key("suction_gain_pct_vs_mass", {"pump_scale": scale}), series)
-    scales = sorted(table)
+    cell = cell_pair_area_m2(steps, mirror)
     masses = sorted({m for s in table.values() for m, g in s if math.isfinite(g)})
+    drag_areas = {m: _area(df, steps, mirror, condition="drag", object_mass_kg=m) for m in masses}
+    gain_res = {m: gain_resolution_pct(cell, a) for m, a in drag_areas.items()}
+    for scale, series in table.items():
+        key = metric_key("suction_gain_pct_vs_mass", {"pump_scale": scale})
+        _put(out, key, series)
+        for mass, _ in series:  # each point is one mass's region: one cell pair of it
+            _put_resolution(out, f"{key}@{_fmt(mass)}", gain_res.get(mass))
+    scales = sorted(table)
     averaged: Series = []
     for scale in scales:
         gains = [g for _, g in table[scale] if math.isfinite(g)]
         if gains:
             averaged.append((scale, float(np.mean(gains))))
     _put(out, "suction_gain_pct_vs_pump_scale", averaged)
-    cell = cell_pair_area_m2(steps, mirror)
-    drag_areas = {m: _area(df, steps, mirror, condition="drag", object_mass_kg=m) for m in masses}
     if averaged:  # a mass-averaged gain moves by at least one cell pair of one mass's region
         resolutions = [gain_resolution_pct(cell, a) for a in drag_areas.values()]
         known = [r for r in resolutions if r is not None]
@@ -384,6 +401,11 @@ def _pump_sweep_metrics(df: pd.DataFrame, params: Mapping[str, Any]) -> Metrics:
         slope = _slope([s for s, _ in pts], [g for _, g in pts])
         if slope is not None:
             sensitivity.append((mass, slope))
+            _put_resolution(
+                out,
+                f"sensitivity_pct_per_scale_vs_mass@{_fmt(mass)}",
+                _slope_resolution([s for s, _ in pts], gain_res.get(mass)),
+            )
     _put(out, "sensitivity_pct_per_scale_vs_mass", sensitivity)
     if len(sensitivity) >= 3:  # a line through two points, or a maximum of one, says nothing
         _put(out, "sensitivity_vs_mass_linear_r2", _r2_line(*zip(*sensitivity, strict=True)))

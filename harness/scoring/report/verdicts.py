@@ -95,7 +95,8 @@ def _unstable_section(report: CheckReport) -> list[str]:
     """The claim × engine rows whose verdict the baseline's ensemble saw flip (runs whose free
     bodies start 1 µm apart, `harness.scoring.sensitivity`): one run cannot decide them."""
     rows = [r for r in report.claim_rows() if r.unstable]
-    if not rows:
+    noise = [r for r in report.claim_rows() if r.status == "noise"]
+    if not rows and not noise:
         return []
     out = [
         "## Unstable verdicts",
@@ -115,6 +116,18 @@ def _unstable_section(report: CheckReport) -> list[str]:
             f"| `{r.claim}` | {r.engine} | {r.evidence.replace('_', ' ')} | {r.verdict} | "
             f"{_fmt(r.simulated)} | {frequency} |"
         )
+    for r in noise:
+        out.append(
+            f"| `{r.claim}` | {r.engine} | {r.evidence.replace('_', ' ')} | {r.verdict} | "
+            f"{_fmt(r.simulated)} | changed in this run, within the noise allowance |"
+        )
+    if noise:
+        out += [
+            "",
+            f"{len(noise)} verdicts differ from the baseline's in this run, but the run fails "
+            "no more rows than runs 1 µm apart fail by rounding alone (the baseline's noise "
+            "allowance), so they do not fail `check`: {}.".format(noise[0].noise),
+        ]
     return out + [""]
 
 
@@ -150,7 +163,9 @@ def _sentence(r: CheckRow, published: PublishedResults) -> str:
 def _known_section(report: CheckReport, published: PublishedResults) -> list[str]:
     known = [r for r in report.claim_rows() if r.status == "xfail"]
     paper_bad = [
-        r for r in report.claim_rows("paper_result") if r.verdict != "pass" and not r.known
+        r
+        for r in report.claim_rows("paper_result")
+        if r.verdict != "pass" and not r.known and not r.noise
     ]
     other_bad = [
         r
