@@ -35,7 +35,9 @@ from variant_runs import run_ci, variant_file
 
 from suctionbench.adapters import REPRODUCE_ENGINES
 from suctionbench.harness.paths import BASELINES_DIR
+from suctionbench.harness.scoring.baseline import apply_noise_allowance
 from suctionbench.harness.scoring.check import check_run
+from suctionbench.harness.scoring.sensitivity import rounding_can_explain
 
 
 def _set(path: str, value):
@@ -74,6 +76,15 @@ def run_mutation(name: str, out: Path, workers: int) -> dict:
         if r.engine in REPRODUCE_ENGINES or r.engine == "-"
     ]
     caught = bool(failing)
+    baseline = json.loads((BASELINES_DIR / "ci.json").read_text(encoding="utf-8"))
+    explained = [
+        r
+        for r in report.rows
+        if r.verdict == "fail"
+        and r.claim.startswith("baseline.")
+        and rounding_can_explain(r.claim, r.metric)
+        and not r.known
+    ]
     return {
         "mutation": name,
         "experiment": experiment,
@@ -81,8 +92,18 @@ def run_mutation(name: str, out: Path, workers: int) -> dict:
         "check_exit_code": report.exit_code,
         "caught": caught,
         "required_rows_failing": len(failing),
+        # rows rounding could explain, against what the baseline allows a run this size
+        "rows_beyond_tolerance": len(explained),
+        "noise_allowance": apply_noise_allowance(baseline, _copy(report)),
         "failing": failing,
     }
+
+
+def _copy(report):
+    """The report with its rows copied (the allowance marks rows in place)."""
+    from suctionbench.harness.scoring.rows import CheckReport
+
+    return CheckReport(run=report.run, rows=list(report.rows), metrics=report.metrics)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -101,7 +122,8 @@ def main(argv: list[str] | None = None) -> int:
         shown = ", ".join(r["failing"][:6]) + (" ..." if len(r["failing"]) > 6 else "")
         print(
             f"{r['mutation']:<20} {'caught' if r['caught'] else 'MISSED'}  "
-            f"{r['required_rows_failing']:>3} required rows fail: {shown}"
+            f"{r['required_rows_failing']:>3} required rows fail ({r['rows_beyond_tolerance']} "
+            f"beyond tolerance, noise allowance {r['noise_allowance']}): {shown}"
         )
     if args.json:
         baseline = json.loads((BASELINES_DIR / "ci.json").read_text(encoding="utf-8"))

@@ -61,3 +61,26 @@ def test_the_paper_profile_gains_are_those_of_the_contact_study():
     for value, engine in pairs:
         row = {"MuJoCo": "mujoco", "Klamp't": "klampt", "DART": "dart", "PyBullet": "pybullet"}
         assert re.search(rf"\| {row[engine]} \| \+{re.escape(value)} \|", study), (engine, value)
+
+
+def test_the_drift_table_and_its_sentences_are_the_committed_history():
+    import pandas as pd
+
+    from suctionbench.harness.scoring.history import HISTORY_PATH, read_history, what_moved
+
+    history = read_history(HISTORY_PATH)
+    baseline = json.loads((BASELINES_DIR / "ci.json").read_text(encoding="utf-8"))
+    moved = what_moved(history, "mujoco", "ci", baseline)
+    committed = pd.read_csv(REPO_DIR / "results/history/drift/mujoco_moved.csv", dtype=str)
+    assert committed["claim"].tolist() == moved["claim"].tolist()
+    assert committed["change"].tolist() == moved["change"].tolist()
+    assert not set(moved["to_version"]) & {"4.1.0", "4.2.0"}  # "no verdict and no value"
+    rows = history[(history["engine"] == "mujoco") & (history["claim"] != "*")]
+    latest = rows.sort_values("accepted_utc").groupby(["engine_version", "claim"]).tail(1)
+    verdict = latest.pivot(index="claim", columns="engine_version", values="verdict")
+    gained = ((verdict["3.3.7"] == "fail") & (verdict["4.0.1"] == "pass")).sum()
+    assert f"3.3.7 fails {gained} claims that 4.0.1 passes" in " ".join(README.split())
+    gain = latest.pivot(index="claim", columns="engine_version", values="simulated")
+    gain = gain.loc["pvc_tube_grid.suction_gain_pct"]
+    text = " ".join(README.split())
+    assert f"suction gain at {gain['3.17.0']:.1f} % (4.0.1: {gain['4.0.1']:.1f} %" in text
