@@ -47,6 +47,21 @@ PROFILES: dict[str, dict[str, dict[str, Any]]] = {
 }
 
 
+GRASP_SOLVER_DEFAULTS: dict[str, dict[str, Any]] = {
+    # DART's own Dantzig solver holds only 0.8-0.9 of the set mu with two contacts on a free
+    # body, so a grasp would slip early; NSGS holds it (docs/faithful_acquisition.md, sec. 6).
+    "dart": {"lcp_solver": "nsgs"},
+}
+"""The solver every grasp trial (acquisition, pinch) of an engine runs on unless the
+experiment's `solver:` or its contact profile says otherwise: the harness's choice for a
+grasp, not the engine's default (``solver: {dart: {lcp_solver: dantzig}}`` asks for that)."""
+
+
+def grasp_solver_defaults(engine: str) -> dict[str, Any]:
+    """`GRASP_SOLVER_DEFAULTS` of `engine` (empty: the adapter's own defaults)."""
+    return dict(GRASP_SOLVER_DEFAULTS.get(engine, {}))
+
+
 def contact_settings(profile: str, engine: str) -> dict[str, Any]:
     """The solver overrides of `engine` under the contact `profile` (empty: the defaults)."""
     try:

@@ -27,7 +27,7 @@ sweep:
 # DART's default Dantzig solver holds only 0.8-0.9 of the set mu with two contacts on a free
 # body (experiments/triangle_pinch.yaml); a grasp holds the object by many contacts, so the
 # grasp trials use NSGS, which gives the set mu, at about 8x the wall time of a DART trial
-# (docs/faithful_acquisition.md). Rerun with `solver: {}` to see the Dantzig numbers.
+# (docs/faithful_acquisition.md). Rerun with `solver: {dart: {lcp_solver: dantzig}}` for Dantzig.
 solver:
   dart: {lcp_solver: nsgs}
 claims:

@@ -16,8 +16,8 @@ timing: {timestep_s: 0.001, normal_force_n: 1.0, ramp_rate_ns: 2.0, max_squeeze_
 # Dantzig solver (a pyramidal cone) holds only 0.8-0.9 of the set mu there: with mu = 0.20 it
 # ejects at 10.5 deg where atan(mu) = 11.3 deg, whereas its one-contact breakaway is exact.
 # NSGS gives the set mu (ejection at the eq. 7 limit within 0.02 N) at ~15x the step cost.
-# The report's disagreement section lists these settings; rerun with `solver: {}` to see
-# the Dantzig numbers.
+# The report's disagreement section lists these settings; rerun with
+# `solver: {dart: {lcp_solver: dantzig}}` to see the Dantzig numbers.
 solver:
   dart: {lcp_solver: nsgs}
 sweep:

@@ -137,6 +137,7 @@ def _cmd_hand_export(args) -> int:
 
 
 def _cmd_trial(args) -> int:
+    from suctionbench.adapters.contact_profiles import grasp_solver_defaults
     from suctionbench.harness.trials.acquisition import (
         AcquisitionTrial,
         ObjectParams,
@@ -157,6 +158,7 @@ def _cmd_trial(args) -> int:
         y_m=args.y_m,
         tilt_deg=args.tilt_deg,
         pump_scale=args.pump_scale,
+        solver=tuple(sorted(grasp_solver_defaults(args.engine).items())),
     )
     recorder = None
     if args.mcap:

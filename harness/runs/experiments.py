@@ -50,11 +50,14 @@ def _frozen(value: Any) -> Any:
 
 
 def _solvers(exp: Experiment, engine: str) -> list[tuple[tuple[str, Any], ...]]:
-    """The solver overrides of `engine`'s trials: the contact profile's (`exp.contact`), then
-    the experiment's `solver:` over them, then one point per combination of `sweep.solver`."""
-    from suctionbench.adapters.contact_profiles import contact_settings
+    """The solver overrides of `engine`'s trials: for a grasp (acquisition, pinch) the
+    harness's grasp defaults (`adapters.contact_profiles.GRASP_SOLVER_DEFAULTS`), then the
+    contact profile's (`exp.contact`), then the experiment's `solver:` over them, then one
+    point per combination of `sweep.solver`."""
+    from suctionbench.adapters.contact_profiles import contact_settings, grasp_solver_defaults
 
-    base = {**contact_settings(exp.contact, engine), **exp.solver.get(engine, {})}
+    grasp = grasp_solver_defaults(engine) if exp.kind in ("acquisition", "pinch") else {}
+    base = {**grasp, **contact_settings(exp.contact, engine), **exp.solver.get(engine, {})}
     swept = (exp.sweep.solver or {}).get(engine, {})
     keys = sorted(swept)
     points = []

@@ -140,3 +140,25 @@ def test_a_solver_sweep_on_a_pooled_kind_is_rejected_naming_the_points(tmp_path,
     assert len(err) == 1
     assert "sweep.solver: the metrics of acquisition experiments pool" in err[0]
     assert "(2 for mujoco)" in err[0]
+
+
+def _pvc_without_solver(tmp_path, extra: str = "") -> object:
+    text = (EXPERIMENTS_DIR / "pvc_tube_grid.yaml").read_text()
+    head, rest = text.split("\nsolver:\n", 1)
+    rest = rest.split("\n", 1)[1]  # the shipped file's `  dart: {lcp_solver: nsgs}` line
+    return load_experiment(_write(tmp_path, head + "\n" + rest + extra), profile="ci")
+
+
+def test_a_users_grasp_experiment_runs_dart_on_the_harnesss_grasp_solver(tmp_path):
+    dart = [r for r in expand(_pvc_without_solver(tmp_path)) if r.engine == "dart"]
+    assert dart and {dict(r.solver).get("lcp_solver") for r in dart} == {"nsgs"}
+    shipped = load_experiment(EXPERIMENTS_DIR / "pvc_tube_grid.yaml", profile="ci")
+    assert [r.solver for r in expand(shipped) if r.engine == "dart"] == [r.solver for r in dart]
+    others = [r for r in expand(_pvc_without_solver(tmp_path)) if r.engine == "mujoco"]
+    assert others and all(r.solver == () for r in others)
+
+
+def test_a_solver_the_user_writes_wins_over_the_grasp_default(tmp_path):
+    exp = _pvc_without_solver(tmp_path, "solver:\n  dart: {lcp_solver: dantzig}\n")
+    dart = [r for r in expand(exp) if r.engine == "dart"]
+    assert {dict(r.solver)["lcp_solver"] for r in dart} == {"dantzig"}
