@@ -109,13 +109,14 @@ def test_an_expected_failure_neither_hides_nor_blocks(tmp_path):
     # The report names it first, with its number and reason.
     md = write_report(run, baselines_dir=baselines).read_text()
     known = md.index("## Known disagreements")
-    assert known < md.index("## Experiments") < md.index("## Claims")
+    assert known < md.index("## Experiments") < md.index("## Details")
     assert (
         f"- `{GAIN}` in **mujoco** fails: measured 0 %, expected 34 ± 20 (required, paper "
         f"result). Why: {NO_GAIN[GAIN]}"
     ) in md
     assert "**Headline:" in md.split("## Known disagreements")[0]
-    assert "### Paper results" in md and "### Engine fidelity" not in md  # pvc has none
+    details = (run / "report_details.md").read_text()
+    assert "### Paper results" in details and "### Engine fidelity" not in details  # pvc: none
 
 
 def test_accepting_a_failure_without_a_reason_is_refused(tmp_path):

@@ -19,7 +19,13 @@ from suctionbench.harness.physics import (
     pinch_squeeze_limit,
     suction_force,
 )
-from suctionbench.harness.scoring.report import FIGURES, FIGURES_DIR, REPORT_FILE, write_report
+from suctionbench.harness.scoring.report import (
+    DETAILS_FILE,
+    FIGURES,
+    FIGURES_DIR,
+    REPORT_FILE,
+    write_report,
+)
 
 ENGINES = ("mujoco", "dart")
 STEP = 0.04
@@ -240,21 +246,23 @@ def test_report_writes_every_figure_and_mentions_each(tmp_path):
     path = write_report(run)
     assert path == run / REPORT_FILE
     text = path.read_text()
+    details = (run / DETAILS_FILE).read_text()
     _assert_every_figure(run, text)
+    for heading in ("## Calibrated and held-out claims", "## Table I", "## Details"):
+        assert heading in text
+    assert f"[{DETAILS_FILE}]({DETAILS_FILE})" in text
     for heading in (
         "## Claims",
-        "## Calibrated and held-out claims",
-        "## Table I",
         "## Where the engines disagree",
         "### Why they differ",
         "### Settings used",
     ):
-        assert heading in text
+        assert heading in details and heading not in text
     assert "`pvc_tube_grid.suction_gain_pct`" in text  # the calibration target is named
-    assert "pvc_tube_grid.suction_gain_pct | mujoco" in text  # a claims-table row
-    assert "dart vs mujoco" in text  # region IoU between engines
-    assert '"lcp_solver": "dantzig"' in text  # the settings used
-    assert "elliptic" in text
+    assert "pvc_tube_grid.suction_gain_pct | mujoco" in details  # a claims-table row
+    assert "dart vs mujoco" in details  # region IoU between engines
+    assert '"lcp_solver": "dantzig"' in details  # the settings used
+    assert "elliptic" in details
     assert "`: not run" not in text  # every experiment ran
 
 

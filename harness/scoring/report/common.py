@@ -24,6 +24,8 @@ from suctionbench.harness.scoring.rows import CheckReport
 from suctionbench.harness.scoring.run_data import RunData
 
 REPORT_FILE = "report.md"
+DETAILS_FILE = "report_details.md"
+"""Every claim row and every engine-disagreement table, beside the report (which links it)."""
 FIGURES_DIR = "figures"
 FIGURES: tuple[tuple[str, str, str], ...] = (
     ("fig05", "fig05_suction_force.png", "Fig. 5: suction force vs gap, eq. (5)"),

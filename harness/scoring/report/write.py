@@ -19,10 +19,11 @@
 
 and ``report.md`` with the headline (paper results only), the known disagreements first (the
 accepted baseline's expected failures, each with its number and reason, and any paper result
-an engine fails), one claims table per kind of evidence, which claims were calibration and
-which held-out validation, Table I, where the engines disagree and why (IoU of their regions,
-spread of each metric, the solver settings they used), and a line per experiment that was not
-run. Every figure is always written: one whose data is missing says "not run" on it.
+an engine fails), the unstable verdicts, which claims were calibration and which held-out
+validation, the figures, Table I, the baseline comparison and a line per experiment that was
+not run; ``report_details.md`` beside it holds one claims table per kind of evidence and where
+the engines disagree and why (IoU of their regions, spread of each metric, the solver
+settings they used). Every figure is always written: one whose data is missing says "not run" on it.
 Matplotlib draws with the Agg canvas directly (no pyplot, no global backend switch).
 """
 
@@ -32,7 +33,7 @@ from pathlib import Path
 
 from suctionbench.harness.scoring.check import check_run
 from suctionbench.harness.scoring.claims import PublishedResults, load_published
-from suctionbench.harness.scoring.report.common import FIGURES_DIR, REPORT_FILE
+from suctionbench.harness.scoring.report.common import DETAILS_FILE, FIGURES_DIR, REPORT_FILE
 from suctionbench.harness.scoring.report.figures import _draw_all
 from suctionbench.harness.scoring.report.text import (
     _baseline_section,
@@ -105,11 +106,22 @@ def write_report(
     lines += _unstable_section(report)
     lines += _runs_section(run, report)
     lines += _calibration_section(report, published)
-    lines += _claims_section(report)
     lines += _figures_section(notes)
     lines += _table1_section(run, report)
-    lines += _disagreement_section(run, report)
     lines += _baseline_section(report)
+    lines += [
+        "## Details",
+        "",
+        f"Every claim × engine row and where the engines disagree (region IoU, each metric's "
+        f"spread, why they differ, the solver settings used): [{DETAILS_FILE}]({DETAILS_FILE}). "
+        f"The plain-text claims table is `check.txt` after `reproduce`, or "
+        f"`suctionbench check {run.path}`.",
+        "",
+    ]
+    details = [f"# suctionbench report details: {run.path.name}", ""]
+    details += _claims_section(report)
+    details += _disagreement_section(run, report)
+    (run.path / DETAILS_FILE).write_text("\n".join(details).rstrip() + "\n", encoding="utf-8")
     path = run.path / REPORT_FILE
     path.write_text("\n".join(lines).rstrip() + "\n", encoding="utf-8")
     return path
