@@ -56,7 +56,9 @@ def add_check_arguments(parser: argparse.ArgumentParser) -> None:
         default=[],
         metavar="RUN",
         help="with --accept: the run's perturbed members (`reproduce --perturb K`); the "
-        "baseline's tolerances come from how far each number and verdict moves among them",
+        "baseline's tolerances come from how far each number and verdict moves among them, "
+        "and its noise allowance (how many rows a run may fail by rounding alone) from each "
+        "member checked against the others",
     )
     parser.add_argument("--baseline-file", default=None, help="with --accept: where to write")
     parser.add_argument(
