@@ -66,3 +66,18 @@ def test_bad_argument_is_one_line_and_exit_2(bad, capsys):
     assert exc.value.code == 2
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and err[0].startswith("suctionbench trial: error: argument")
+
+
+@pytest.mark.parametrize("command", ["run", "reproduce", "drift"])
+def test_a_bad_worker_count_names_what_is_wrong_not_an_internal_function(command, capsys):
+    args = {
+        "run": ["run", "experiments/pvc_tube_grid.yaml"],
+        "reproduce": ["reproduce"],
+        "drift": ["drift", "--engine", "mujoco", "--versions", "4.0.1"],
+    }[command]
+    with pytest.raises(SystemExit) as exc:
+        main([*args, "--workers", "abc"])
+    assert exc.value.code == 2
+    err = capsys.readouterr().err.strip()
+    assert err.endswith("argument --workers: must be a whole number >= 1, got 'abc'")
+    assert "_arg" not in err
