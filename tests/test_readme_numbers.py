@@ -84,3 +84,14 @@ def test_the_drift_table_and_its_sentences_are_the_committed_history():
     gain = gain.loc["pvc_tube_grid.suction_gain_pct"]
     text = " ".join(README.split())
     assert f"suction gain at {gain['3.17.0']:.1f} % (4.0.1: {gain['4.0.1']:.1f} %" in text
+
+
+def test_the_baselines_readme_quotes_the_held_out_members_of_ci_json():
+    text = " ".join((BASELINES_DIR / "README.md").read_text(encoding="utf-8").split())
+    held = json.loads((BASELINES_DIR / "ci.json").read_text(encoding="utf-8"))["sensitivity"]
+    held = held["held_out"]
+    counts = [str(c) for c in held["counts"]]
+    quoted = ", ".join(counts[:-1]) + " and " + counts[-1]
+    assert f"fails {quoted} of the {held['rows_at_stake']:.0f} rows at stake" in text
+    rate, allowance = held["rate"], held["allowance"]
+    assert f"A mean of {rate:.2f} gives a whole run an allowance of {allowance} rows" in text
