@@ -1,0 +1,88 @@
+"""Where a run's time goes: trial wall time per experiment, engine and outcome, from its tables.
+
+Reads every ``trials.parquet`` of a run directory (a ``reproduce`` run or one experiment's)
+and prints, per engine, the trials' summed wall time by experiment, and for the grasp
+experiments by outcome (count, total, mean). Nothing is simulated: this reads what the run
+recorded, so it costs nothing and tells which trials an early end or a cheaper step would
+pay for.
+
+    .venv/bin/python bench/trial_time_budget.py RUN_DIR [--json FILE]
+
+Wall times are those of the run's machine and load (its ``run.json`` says which); compare
+shares within one run, not seconds across runs.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import pandas as pd
+
+GRASP_EXPERIMENT_KINDS = ("pvc_tube_grid", "mass_sweep", "pump_sweep", "tilt_5deg")
+"""The acquisition experiments, whose trials end in a grasp outcome."""
+
+
+def trial_tables(run_dir: Path) -> pd.DataFrame:
+    """Every trial of the run, with its experiment's name in ``experiment``."""
+    tables = []
+    for path in sorted(run_dir.glob("**/trials.parquet")):
+        if "controls" in path.parts:
+            name = f"{path.parent.parent.parent.name}/{path.parent.name}"
+        else:
+            name = path.parent.name
+        tables.append(pd.read_parquet(path).assign(experiment=name))
+    if not tables:
+        raise SystemExit(f"{run_dir}: no trials.parquet below it")
+    return pd.concat(tables, ignore_index=True)
+
+
+def budget(trials: pd.DataFrame) -> dict:
+    """``{"by_experiment": {engine: {experiment: s}}, "grasp_outcomes": {engine: {outcome:
+    {"trials", "wall_s", "mean_s"}}}, "total_s": s}``."""
+    wall = trials["wall_time_s"].fillna(0.0)
+    trials = trials.assign(wall_time_s=wall)
+    by_experiment = {
+        engine: group.groupby("experiment")["wall_time_s"].sum().round(1).to_dict()
+        for engine, group in trials.groupby("engine")
+    }
+    grasps = trials[trials["experiment"].str.split("/").str[0].isin(GRASP_EXPERIMENT_KINDS)]
+    outcomes: dict[str, dict[str, dict[str, float]]] = {}
+    for (engine, outcome), group in grasps.groupby(["engine", "outcome"]):
+        outcomes.setdefault(engine, {})[outcome] = {
+            "trials": int(len(group)),
+            "wall_s": round(float(group["wall_time_s"].sum()), 1),
+            "mean_s": round(float(group["wall_time_s"].mean()), 3),
+        }
+    return {
+        "by_experiment": by_experiment,
+        "grasp_outcomes": outcomes,
+        "total_s": round(float(wall.sum()), 1),
+    }
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("run_dir", type=Path)
+    parser.add_argument("--json", type=Path, default=None, help="write the numbers here")
+    args = parser.parse_args(argv)
+    result = budget(trial_tables(args.run_dir))
+    total = result["total_s"] or 1.0
+    print(f"trial wall time: {result['total_s']:.0f} s")
+    for engine, per in sorted(result["by_experiment"].items()):
+        spent = sum(per.values())
+        print(f"{engine}: {spent:.0f} s ({100 * spent / total:.0f} %)")
+        for outcome, row in sorted(result["grasp_outcomes"].get(engine, {}).items()):
+            print(
+                f"  {outcome:<17} {row['trials']:>5} trials {row['wall_s']:>8.1f} s "
+                f"({100 * row['wall_s'] / total:4.1f} % of the run), {row['mean_s']:.2f} s each"
+            )
+    if args.json:
+        args.json.write_text(json.dumps(result, indent=1) + "\n", encoding="utf-8")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
