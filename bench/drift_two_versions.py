@@ -9,7 +9,8 @@ each gave one row per claim, and the table of what moved was written; 1 otherwis
     .venv/bin/python bench/drift_two_versions.py [--engine mujoco] [--versions 4.1.0,4.2.0]
         [--out results/drift-bench]
 
-About 3 to 5 minutes per MuJoCo release on 2 cores, plus the environments' installs.
+MuJoCo 4.1.0 and 4.2.0, environments included: 7 min 35 s and 414 CPU-s on 2 cores shared with
+a CI run (AMD EPYC); nothing moved between them.
 """
 
 from __future__ import annotations
