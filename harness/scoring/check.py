@@ -14,7 +14,8 @@ rows are shown in three tables, one per kind of evidence (``paper_result``, ``mo
 
 The exit code is 1 when a required row fails *or is not run* (a missing result is no pass:
 the row says why), unless the accepted baseline records that very verdict as an expected
-failure; else 0.
+failure, or the row is within the baseline's noise allowance (no more rows beyond their
+tolerance than runs 1 µm apart fail by rounding alone, `harness.scoring.sensitivity`); else 0.
 
 What the metrics need beyond the tables (grid step, mirroring, pump) comes from the
 experiment's ``run.json`` when the run recorded it, else from ``experiments/<name>.yaml`` at
@@ -24,9 +25,9 @@ Baselines (`results/baselines/<profile>.json`, written by ``check RUN --accept``
 `harness.scoring.baseline`) hold the accepted metrics, engine versions, verdicts and expected
 failures of a run. `check_run` compares each metric like a benchmark regression
 (``baseline.<experiment>.<metric>``), and each verdict: a changed verdict fails, in either
-direction (``baseline.verdict.<claim>``). An engine version that differs from the baseline's
-fails ``--ci`` with one line saying how to re-accept; without ``--ci`` it is not compared
-(``not_run``).
+direction (``baseline.verdict.<claim>``), beyond the noise allowance. An engine version that
+differs from the baseline's fails ``--ci`` with one line saying how to re-accept; without
+``--ci`` it is not compared (``not_run``).
 """
 
 from __future__ import annotations
