@@ -35,8 +35,9 @@ from variant_runs import run_ci, variant_file
 
 from suctionbench.adapters import REPRODUCE_ENGINES
 from suctionbench.harness.paths import BASELINES_DIR
-from suctionbench.harness.scoring.baseline import apply_noise_allowance
+from suctionbench.harness.scoring.baseline import apply_noise_allowance, load_baseline
 from suctionbench.harness.scoring.check import check_run
+from suctionbench.harness.scoring.rows import CheckReport
 from suctionbench.harness.scoring.sensitivity import rounding_can_explain
 
 
@@ -61,8 +62,9 @@ MUTATIONS = {
 """Mutation -> (experiment, the YAML field changed, its value)."""
 
 
-def run_mutation(name: str, out: Path, workers: int) -> dict:
-    """Runs one mutation (resuming) and scores it with ``check --ci`` against the baseline."""
+def run_mutation(name: str, out: Path, workers: int, baseline: dict) -> dict:
+    """Runs one mutation (resuming) and scores it with ``check --ci`` against the baseline
+    (`baseline` is that file's content, for the noise allowance of a run this size)."""
     experiment, field, value = MUTATIONS[name]
     print(f"{name}: {experiment} {field} = {value}", file=sys.stderr, flush=True)
     path = variant_file(experiment, name.replace(".", "_"), _set(field, value), out)
@@ -76,7 +78,6 @@ def run_mutation(name: str, out: Path, workers: int) -> dict:
         if r.engine in REPRODUCE_ENGINES or r.engine == "-"
     ]
     caught = bool(failing)
-    baseline = json.loads((BASELINES_DIR / "ci.json").read_text(encoding="utf-8"))
     explained = [
         r
         for r in report.rows
@@ -94,16 +95,11 @@ def run_mutation(name: str, out: Path, workers: int) -> dict:
         "required_rows_failing": len(failing),
         # rows rounding could explain, against what the baseline allows a run this size
         "rows_beyond_tolerance": len(explained),
-        "noise_allowance": apply_noise_allowance(baseline, _copy(report)),
+        "noise_allowance": apply_noise_allowance(
+            baseline, CheckReport(run=report.run, rows=list(report.rows), metrics=report.metrics)
+        ),  # on a copy of the rows: the allowance marks rows in place
         "failing": failing,
     }
-
-
-def _copy(report):
-    """The report with its rows copied (the allowance marks rows in place)."""
-    from suctionbench.harness.scoring.rows import CheckReport
-
-    return CheckReport(run=report.run, rows=list(report.rows), metrics=report.metrics)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -117,7 +113,8 @@ def main(argv: list[str] | None = None) -> int:
     unknown = [n for n in names if n not in MUTATIONS]
     if unknown:
         parser.error(f"unknown mutation {unknown[0]!r}; valid: {', '.join(MUTATIONS)}")
-    results = [run_mutation(n, args.out, args.workers) for n in names]
+    baseline = load_baseline(BASELINES_DIR / "ci.json")
+    results = [run_mutation(n, args.out, args.workers, baseline) for n in names]
     for r in results:
         shown = ", ".join(r["failing"][:6]) + (" ..." if len(r["failing"]) > 6 else "")
         print(
@@ -126,7 +123,6 @@ def main(argv: list[str] | None = None) -> int:
             f"beyond tolerance, noise allowance {r['noise_allowance']}): {shown}"
         )
     if args.json:
-        baseline = json.loads((BASELINES_DIR / "ci.json").read_text(encoding="utf-8"))
         body = {"baseline_machine": baseline.get("machine"), "mutations": results}
         args.json.write_text(json.dumps(body, indent=1) + "\n", encoding="utf-8")
     caught = all(r["caught"] for r in results)

@@ -21,7 +21,7 @@ from pathlib import Path
 
 import pandas as pd
 
-GRASP_EXPERIMENT_KINDS = ("pvc_tube_grid", "mass_sweep", "pump_sweep", "tilt_5deg")
+GRASP_EXPERIMENTS = ("pvc_tube_grid", "mass_sweep", "pump_sweep", "tilt_5deg")
 """The acquisition experiments, whose trials end in a grasp outcome."""
 
 
@@ -48,7 +48,7 @@ def budget(trials: pd.DataFrame) -> dict:
         engine: group.groupby("experiment")["wall_time_s"].sum().round(1).to_dict()
         for engine, group in trials.groupby("engine")
     }
-    grasps = trials[trials["experiment"].str.split("/").str[0].isin(GRASP_EXPERIMENT_KINDS)]
+    grasps = trials[trials["experiment"].str.split("/").str[0].isin(GRASP_EXPERIMENTS)]
     outcomes: dict[str, dict[str, dict[str, float]]] = {}
     for (engine, outcome), group in grasps.groupby(["engine", "outcome"]):
         outcomes.setdefault(engine, {})[outcome] = {

@@ -296,8 +296,10 @@ def held_out(
     fresh runner meets a false failure with one member fewer than the baseline has.
 
     Returns:
-        ``{"members": n, "failing_members": k, "failing_rows": {member: ["row@engine", ...]}}``
-        (only the members that failed are listed).
+        ``{"members": n, "failing_members": k, "failing_rows": {member: ["row@engine", ...]},
+        "counts": [rows rounding can explain, per member], "rate": their mean,
+        "rows_at_stake": the mean rows at stake per member, "allowance": a whole run's}``
+        (``failing_rows`` lists only the members that failed).
     """
     failing: dict[str, list[str]] = {}
     counts: list[int] = []

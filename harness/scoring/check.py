@@ -35,7 +35,6 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import re
 import sys
 from collections.abc import Mapping, Sequence
 from pathlib import Path
@@ -63,6 +62,7 @@ from suctionbench.harness.scoring.baseline import (
 )
 from suctionbench.harness.scoring.check_args import add_check_arguments
 from suctionbench.harness.scoring.claims import EVIDENCE, PublishedResults, load_published
+from suctionbench.harness.scoring.history import release_of
 from suctionbench.harness.scoring.rows import (
     EVIDENCE_TITLES,
     CheckReport,
@@ -179,10 +179,9 @@ def _version_pairs(mismatches: Mapping[tuple[str, str], tuple[Any, Any]]) -> dic
     out: dict[str, list[str]] = {}
     for (_, engine), (then, now) in mismatches.items():
         for version in (then, now):
-            # "pybullet 3.2.7 (API 202010061)": the release is the first dotted number
-            found = re.search(r"\d+(?:\.\d+)+", str(version or ""))
-            if found and found.group(0) not in out.setdefault(engine, []):
-                out[engine].append(found.group(0))
+            release = release_of(version) if version else ""
+            if release and release not in out.setdefault(engine, []):
+                out[engine].append(release)
     return {engine: versions for engine, versions in out.items() if len(versions) > 1}
 
 

@@ -16,6 +16,7 @@ verdict changed, and the values that moved by more than the claim's tolerance.
 from __future__ import annotations
 
 import datetime as _dt
+import re
 from collections.abc import Mapping
 from pathlib import Path
 from typing import Any
@@ -23,7 +24,8 @@ from typing import Any
 import pandas as pd
 
 from suctionbench.harness.paths import REPO_DIR
-from suctionbench.harness.scoring.baseline import _engine_versions
+from suctionbench.harness.scoring import sensitivity
+from suctionbench.harness.scoring.baseline import _engine_versions, _resolution_of
 from suctionbench.harness.scoring.rows import CheckReport
 
 __all__ = [
@@ -33,6 +35,7 @@ __all__ = [
     "append_history",
     "history_rows",
     "read_history",
+    "release_of",
     "what_moved",
 ]
 
@@ -113,10 +116,25 @@ def version_order(versions) -> list[str]:
     return sorted({str(v) for v in versions}, key=_version_key)
 
 
+def release_of(version: Any) -> str:
+    """The release in an engine's version text: ``4.0.1`` as it is, or ``3.2.7`` of PyBullet's
+    ``pybullet 3.2.7 (API 202010061)`` (the first dotted number); the text itself when it has
+    none (``eqs. 7-8``)."""
+    from packaging.version import InvalidVersion, Version
+
+    text = str(version or "")
+    try:
+        Version(text)
+        return text  # a release already ("0.10.1.post1" stays whole)
+    except InvalidVersion:
+        found = re.search(r"\d+(?:\.\d+)+", text)
+        return found.group(0) if found else text
+
+
 def _version_key(version: str) -> tuple:
     from packaging.version import InvalidVersion, Version
 
-    text = str(version).split()[1] if str(version).startswith("pybullet ") else str(version)
+    text = release_of(version)
     try:
         return (0, Version(text))
     except InvalidVersion:
@@ -143,9 +161,6 @@ def what_moved(
     runs 1 µm apart, one step of what its sampling resolves), and a verdict change of a claim
     whose verdict flips in the ensemble, or that either version's row marks unstable, says so
     in ``noise`` (``unstable``): one run of each version cannot tell it from rounding."""
-    from suctionbench.harness.scoring import sensitivity
-    from suctionbench.harness.scoring.baseline import _resolution_of
-
     df = history[
         (history["engine"] == engine) & (history["profile"] == profile) & (history["claim"] != "*")
     ]

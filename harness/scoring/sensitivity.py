@@ -23,17 +23,17 @@ which changes the arithmetic and nothing physical), and it stores what the membe
   (`harness.scoring.baseline.held_out`): how many rows a run 1 µm away fails although
   nothing physical changed, and from that the *noise allowance* (`noise_allowance`).
 
-Why an allowance: about 300 numbers and verdicts are gated, and a few of them move only in
-one run of several (a contact pop that sets a maximum, a boundary cell that flips once), so
-no finite ensemble bounds every one of them: with six runs, every member left out failed one
-to three rows. Each row is one test, and a run that fails a handful of several hundred tests
-is what rounding alone does. So the gate's false alarms are controlled as a family: a run
-fails when more rows leave their tolerance than rounding gives (a Poisson tail at
-``FREQUENCY_P_VALUE``, at the rate the held-out members show), or when any row fails that
-rounding cannot explain (a missing claim, changed flags, another engine version). The rows
-within the allowance are still listed, as ``noise``. A change that moves fewer rows than the
-allowance is not told apart from another runner's rounding; the mutations the gate is checked
-on move 11 to 36.
+Why an allowance: about 470 numbers and verdicts are at stake in a CI run, and a few of them
+move only in one run of several (a contact pop that sets a maximum, a boundary cell that flips
+once), so no finite ensemble bounds every one of them: with six runs, four of the six members
+left out failed one to three rows. Each row is one test, and a run that fails a handful of
+several hundred tests is what rounding alone does. So the gate's false alarms are controlled
+as a family: a run fails when more rows leave their tolerance than rounding gives (a Poisson
+tail at ``FREQUENCY_P_VALUE``, at the rate the held-out members show), or when any row fails
+that rounding cannot explain (a missing claim, changed flags, another engine version). The
+rows within the allowance are still listed, as ``noise``. A change that moves fewer rows than
+the allowance is not told apart from another runner's rounding; the mutations the gate is
+checked on move 9 to 29 rows beyond their tolerance (results/baselines/mutations_ci.json).
 
 Why twice the largest deviation: of n runs drawn from the same distribution, the chance that
 an unseen run exceeds the largest of them is 1 / (n + 1), a quarter with three members. The

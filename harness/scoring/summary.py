@@ -34,10 +34,11 @@ def changed_verdicts(report: CheckReport) -> list[CheckRow]:
 
 
 def _drifted(report: CheckReport) -> list[CheckRow]:
+    """Metric rows beyond their tolerance, those within the noise allowance left to `_noise`."""
     return [
         r
         for r in report.rows
-        if r.verdict == "fail"
+        if r.status == "fail"
         and r.claim.startswith("baseline.")
         and not r.claim.startswith(VERDICT_ROW_KINDS)
     ]

@@ -387,8 +387,7 @@ def _pump_sweep_metrics(df: pd.DataFrame, params: Mapping[str, Any]) -> Metrics:
             averaged.append((scale, float(np.mean(gains))))
     _put(out, "suction_gain_pct_vs_pump_scale", averaged)
     if averaged:  # a mass-averaged gain moves by at least one cell pair of one mass's region
-        resolutions = [gain_resolution_pct(cell, a) for a in drag_areas.values()]
-        known = [r for r in resolutions if r is not None]
+        known = [r for r in gain_res.values() if r is not None]
         _put_resolution(
             out,
             "suction_gain_pct_vs_pump_scale",

@@ -110,23 +110,19 @@ def _unstable_section(report: CheckReport) -> list[str]:
         "| claim | engine | evidence | this run | measured | how often it passes |",
         "|---|---|---|---|---|---|",
     ]
-    for r in rows:
-        frequency = r.unstable.removeprefix("unstable: ")
+    how = {id(r): r.unstable.removeprefix("unstable: ") for r in rows}
+    how.update({id(r): "changed in this run, within the noise allowance" for r in noise})
+    for r in [*rows, *(r for r in noise if not r.unstable)]:
         out.append(
             f"| `{r.claim}` | {r.engine} | {r.evidence.replace('_', ' ')} | {r.verdict} | "
-            f"{_fmt(r.simulated)} | {frequency} |"
-        )
-    for r in noise:
-        out.append(
-            f"| `{r.claim}` | {r.engine} | {r.evidence.replace('_', ' ')} | {r.verdict} | "
-            f"{_fmt(r.simulated)} | changed in this run, within the noise allowance |"
+            f"{_fmt(r.simulated)} | {how[id(r)]} |"
         )
     if noise:
         out += [
             "",
             f"{len(noise)} verdicts differ from the baseline's in this run, but the run fails "
             "no more rows than runs 1 µm apart fail by rounding alone (the baseline's noise "
-            "allowance), so they do not fail `check`: {}.".format(noise[0].noise),
+            f"allowance), so they do not fail `check`: {noise[0].noise}.",
         ]
     return out + [""]
 
