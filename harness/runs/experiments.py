@@ -152,6 +152,7 @@ def acquisition_slices(exp: Experiment, engines: list[str]) -> list:
                     timestep_s=exp.timing.timestep_s,
                     close_time_s=exp.timing.close_time_s,
                     hold_time_s=exp.timing.hold_time_s,
+                    end_when_settled=exp.timing.end_when_settled,
                     hand_args=hand_args_items,
                     mechanics=mechanics,
                     solver=solver,

@@ -45,6 +45,7 @@ FIELD_USE: dict[str, frozenset[str]] = {
             "timing.timestep_s",
             "timing.close_time_s",
             "timing.hold_time_s",
+            "timing.end_when_settled",
             "sweep.mass_kg",
             "sweep.pump_scale",
             "sweep.tilt_deg",

@@ -309,6 +309,11 @@ class Timing(_Strict):
     timestep_s: Annotated[float, Field(gt=0.0, le=0.01)] = 1e-3
     close_time_s: PositiveFloat = 1.0
     hold_time_s: NonNegativeFloat = 0.5
+    end_when_settled: bool = Field(
+        default=True,
+        description="an acquisition trial whose grasp is at rest (harness.trials.settling) "
+        "runs its final 0.1 s at once and ends; false runs every trial the full hold",
+    )
     normal_force_n: PositiveFloat = 1.0
     ramp_rate_ns: PositiveFloat = 1.0
     max_squeeze_n: PositiveFloat = 5.5

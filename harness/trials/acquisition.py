@@ -37,7 +37,8 @@ from suctionbench.harness.trials import rig
 from suctionbench.harness.trials.divergence import blew_up
 from suctionbench.harness.trials.outcome import OUTCOMES, SUCCESS, classify, palm_face, palm_gap_m
 from suctionbench.harness.trials.perturbation import perturbed
-from suctionbench.harness.trials.stepping import Stop, diverged_at, run_steps, steps_in
+from suctionbench.harness.trials.settling import SettleWatch
+from suctionbench.harness.trials.stepping import EndIn, Stop, diverged_at, run_steps, steps_in
 
 __all__ = ["CONDITIONS", "OUTCOMES", "SUCCESS", "AcquisitionTrial", "TrialResult", "classify"]
 
@@ -95,6 +96,7 @@ class AcquisitionTrial:
     timestep_s: float = 1e-3
     close_time_s: float = 1.0
     hold_time_s: float = 0.5
+    end_when_settled: bool = True
     hand_args: tuple[tuple[str, str], ...] = ()
     mechanics: tuple[tuple[str, Any], ...] = ()
     solver: tuple[tuple[str, Any], ...] = ()
@@ -133,6 +135,7 @@ class TrialResult:
     peak_fingertip_speed_ms: float = 0.0
     peak_fingertip_speed_time_s: float = math.nan
     max_tension_n: float = math.nan
+    settled_at_s: float = math.nan
     message: str = ""
 
     def to_dict(self) -> dict[str, Any]:
@@ -256,13 +259,26 @@ class _ContactSamples:
     fingertip speed (over 10 ms throughout, `_tip_speed`), and the links touching the object
     (those of the final window decide the outcome). The intervals are in seconds: the steps
     they span follow the trial's time step.
+
+    With `settle`, a grasp at rest (`harness.trials.settling`) starts the final window at once:
+    the sample returns `EndIn(final_window_steps)`.
     """
 
-    def __init__(self, adapter, hooks: HarnessHooks, dt_s: float, final_from_step: int):
+    def __init__(
+        self,
+        adapter,
+        hooks: HarnessHooks,
+        dt_s: float,
+        final_from_step: int,
+        settle: SettleWatch | None = None,
+        final_window_steps: int = 0,
+    ):
         self.adapter = adapter
         self.hooks = hooks
         self.dt_s = dt_s
         self.final_from_step = final_from_step
+        self.settle = settle
+        self.final_window_steps = final_window_steps
         self.start_m = np.asarray(hooks.scene.body("object").position_m)
         self.ever_touched = False
         self.touching: dict[str, set[str]] = {}
@@ -273,14 +289,15 @@ class _ContactSamples:
         self.tip_speed_steps = steps_in(_TIP_SPEED_INTERVAL_S, dt_s)
         self._last_tips, self._last_tip_step = None, 0
 
-    def __call__(self, step: int, t: float, inputs, _after) -> Stop | None:
+    def __call__(self, step: int, t: float, inputs, _after) -> Stop | EndIn | None:
         adapter, hooks = self.adapter, self.hooks
         state, q = inputs  # the hooks' reading, before the step (the loop watches no body)
         if blew_up(adapter, state, self.start_m):
             return diverged_at(t)
         self.excursions.append((t, hooks.tendon.routing @ (q - hooks.q_open)))
+        tip_speed = None
         if self._last_tips is None or step - self._last_tip_step >= self.tip_speed_steps:
-            self._tip_speed(step, t)
+            tip_speed = self._tip_speed(step, t)
         contacts = _object_contacts(adapter.contacts())
         if contacts:
             self.ever_touched = self.ever_touched or any(_finger_of(c) for c in contacts)
@@ -291,9 +308,24 @@ class _ContactSamples:
                     self.touching.setdefault(finger, set()).add(link)
                 elif link == "palm":
                     self.palm = True
+        elif self.settle is not None and tip_speed is not None:
+            return self._settled(step, state, tip_speed, contacts)
         return None
 
-    def _tip_speed(self, step: int, t: float) -> None:
+    def _settled(self, step: int, state, tip_speed_ms: float, contacts: set[str]) -> EndIn | None:
+        """One sample of the settle test; `EndIn` when the grasp is at rest (its docstring)."""
+        fingers = {f for f in map(_finger_of, contacts) if f is not None}
+        grip = frozenset(fingers | ({"palm"} & contacts))
+        both_sides = len({f.split("_")[0] for f in fingers}) == 2
+        speed = float(np.linalg.norm(state.linear_velocity_ms))
+        spin = float(np.linalg.norm(state.angular_velocity_rads))
+        tensions = self.hooks.tendon.tension_n.tolist()
+        if self.settle.sample(speed, spin, tip_speed_ms, grip, both_sides, tensions):
+            self.final_from_step = step + 1
+            return EndIn(self.final_window_steps)
+        return None
+
+    def _tip_speed(self, step: int, t: float) -> float:
         """The fastest fingertip's speed over the last `tip_speed_steps` steps (10 ms).
 
         Always over the same interval, in the final window too, where
@@ -307,7 +339,10 @@ class _ContactSamples:
             speed /= (step - self._last_tip_step) * self.dt_s
             if speed > self.peak_tip_speed_ms:
                 self.peak_tip_speed_ms, self.peak_tip_time_s = speed, t
+        else:
+            speed = math.inf  # no interval yet: not known to be at rest
         self._last_tips, self._last_tip_step = tips.copy(), step
+        return speed
 
 
 def _recorded(hooks: HarnessHooks, recorder):
@@ -329,14 +364,18 @@ def run_acquisition(trial: AcquisitionTrial, recorder=None) -> TrialResult:
     dt = trial.timestep_s
     n_steps = int(round((trial.close_time_s + trial.hold_time_s) / dt))
     final_window = steps_in(_FINAL_WINDOW_S, dt)
-    samples = _ContactSamples(adapter, hooks, dt, n_steps - final_window)
+    sample_every = steps_in(_CONTACT_SAMPLE_S, dt)
+    settle = None
+    if trial.end_when_settled:
+        settle = SettleWatch(sample_every * dt, hooks.tendon.max_tension_n)
+    samples = _ContactSamples(adapter, hooks, dt, n_steps - final_window, settle, final_window)
     run = run_steps(
         adapter,
         n_steps,
         dt,
         hooks if recorder is None else _recorded(hooks, recorder),
         samples,
-        sample_every=steps_in(_CONTACT_SAMPLE_S, dt),
+        sample_every=sample_every,
         final_steps=final_window,
     )
     if run.steps == 0:  # close + hold under half a step: no step ran, the row counts one
@@ -372,6 +411,7 @@ def run_acquisition(trial: AcquisitionTrial, recorder=None) -> TrialResult:
         peak_fingertip_speed_ms=samples.peak_tip_speed_ms,
         peak_fingertip_speed_time_s=samples.peak_tip_time_s,
         max_tension_n=hooks.tendon.max_tension_n,
+        settled_at_s=run.decided_at_s,
         **run.columns(adapter, wall_start),
     )
 

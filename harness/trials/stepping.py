@@ -14,6 +14,7 @@ these calls (the acquisition trial's hot path, timed by `bench/step_overhead.py`
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -36,6 +37,13 @@ class Stop:
     message: str = ""
 
 
+@dataclass(frozen=True)
+class EndIn:
+    """The outcome is decided: run `steps` more steps, each sampled, then end the loop."""
+
+    steps: int
+
+
 def steps_in(interval_s: float, timestep_s: float) -> int:
     """The whole number of steps nearest to `interval_s` (at least one): the trials' sampling
     intervals are stated in seconds, so that they mean the same time at any `timestep_s`."""
@@ -55,11 +63,18 @@ class Stepped:
         last_step: index of the last step begun (-1: none).
         dt_s: the time step [s].
         stop: why it stopped early; None when it ran every step.
+        decided_at_step: the step at which `after` returned `EndIn` (None: it never did).
     """
 
     last_step: int
     dt_s: float
     stop: Stop | None = None
+    decided_at_step: int | None = None
+
+    @property
+    def decided_at_s(self) -> float:
+        """Simulated time [s] at which the outcome was decided early; NaN when it was not."""
+        return math.nan if self.decided_at_step is None else (self.decided_at_step + 1) * self.dt_s
 
     @property
     def steps(self) -> int:
@@ -97,7 +112,7 @@ def run_steps(
     n_steps: int,
     dt_s: float,
     before: Callable[[float], Any],
-    after: Callable[[int, float, Any, Any], Stop | None],
+    after: Callable[[int, float, Any, Any], Stop | EndIn | None],
     *,
     watch: str | None = None,
     start_m: np.ndarray | None = None,
@@ -111,17 +126,21 @@ def run_steps(
         n_steps: steps to run at most.
         dt_s: the scene's time step [s].
         before: `before(t_s)` sets the step's inputs and returns what `after` needs of them.
-        after: `after(step, t_s, inputs, state)` on sampled steps; a `Stop` ends the loop.
+        after: `after(step, t_s, inputs, state)` on sampled steps; a `Stop` ends the loop, an
+            `EndIn(n)` ends it n steps later, sampling each of them.
         watch: a body whose state after each sampled step is checked for a blow-up and handed
             to `after` (None: no check here, `after` gets None).
         start_m: where `watch` started [m] (the runaway distance counts from there).
         sample_every: `after` runs on the steps k with k % sample_every == 0 ...
         final_steps: ... and on each of the last `final_steps` steps.
     """
+    end = n_steps
     final_from = n_steps - final_steps
+    decided = None
     step = -1
     try:
-        for step in range(n_steps):
+        while step + 1 < end:
+            step += 1
             t = step * dt_s
             inputs = before(t)
             adapter.step()
@@ -130,10 +149,14 @@ def run_steps(
                 if watch is not None:
                     state = adapter.body_state(watch)
                     if blew_up(adapter, state, start_m):
-                        return Stepped(step, dt_s, diverged_at(t + dt_s))
+                        return Stepped(step, dt_s, diverged_at(t + dt_s), decided)
                 stop = after(step, t, inputs, state)
-                if stop is not None:
-                    return Stepped(step, dt_s, stop)
+                if isinstance(stop, EndIn):
+                    if decided is None and step + 1 + stop.steps < end:
+                        decided, end, final_from = step, step + 1 + stop.steps, step + 1
+                elif stop is not None:
+                    return Stepped(step, dt_s, stop, decided)
     except ENGINE_FAILURES as exc:
-        return Stepped(step, dt_s, Stop(DIVERGED, f"engine failure at step {step}: {exc}"))
-    return Stepped(step, dt_s)
+        stop = Stop(DIVERGED, f"engine failure at step {step}: {exc}")
+        return Stepped(step, dt_s, stop, decided)
+    return Stepped(step, dt_s, None, decided)
