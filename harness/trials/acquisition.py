@@ -38,7 +38,15 @@ from suctionbench.harness.trials.divergence import blew_up
 from suctionbench.harness.trials.outcome import OUTCOMES, SUCCESS, classify, palm_face, palm_gap_m
 from suctionbench.harness.trials.perturbation import perturbed
 from suctionbench.harness.trials.settling import SettleWatch
-from suctionbench.harness.trials.stepping import EndIn, Stop, diverged_at, run_steps, steps_in
+from suctionbench.harness.trials.stepping import (
+    RESUME,
+    EndIn,
+    Resume,
+    Stop,
+    diverged_at,
+    run_steps,
+    steps_in,
+)
 
 __all__ = ["CONDITIONS", "OUTCOMES", "SUCCESS", "AcquisitionTrial", "TrialResult", "classify"]
 
@@ -261,7 +269,8 @@ class _ContactSamples:
     they span follow the trial's time step.
 
     With `settle`, a grasp at rest (`harness.trials.settling`) starts the final window at once:
-    the sample returns `EndIn(final_window_steps)`.
+    the sample returns `EndIn(final_window_steps)`; one that moves during that window returns
+    `RESUME`, and the trial runs its full hold.
     """
 
     def __init__(
@@ -277,6 +286,8 @@ class _ContactSamples:
         self.hooks = hooks
         self.dt_s = dt_s
         self.final_from_step = final_from_step
+        self._full_final_from_step = final_from_step
+        self._early = False
         self.settle = settle
         self.final_window_steps = final_window_steps
         self.start_m = np.asarray(hooks.scene.body("object").position_m)
@@ -289,7 +300,7 @@ class _ContactSamples:
         self.tip_speed_steps = steps_in(_TIP_SPEED_INTERVAL_S, dt_s)
         self._last_tips, self._last_tip_step = None, 0
 
-    def __call__(self, step: int, t: float, inputs, _after) -> Stop | EndIn | None:
+    def __call__(self, step: int, t: float, inputs, _after) -> Stop | EndIn | Resume | None:
         adapter, hooks = self.adapter, self.hooks
         state, q = inputs  # the hooks' reading, before the step (the loop watches no body)
         if blew_up(adapter, state, self.start_m):
@@ -308,22 +319,40 @@ class _ContactSamples:
                     self.touching.setdefault(finger, set()).add(link)
                 elif link == "palm":
                     self.palm = True
+            if self._early:
+                return self._still_settled(state, tip_speed, contacts)
         elif self.settle is not None and tip_speed is not None:
             return self._settled(step, state, tip_speed, contacts)
         return None
 
-    def _settled(self, step: int, state, tip_speed_ms: float, contacts: set[str]) -> EndIn | None:
-        """One sample of the settle test; `EndIn` when the grasp is at rest (its docstring)."""
+    @staticmethod
+    def _grip_and_motion(state, contacts: set[str]) -> tuple[frozenset[str], bool, float, float]:
+        """The fingers (and "palm") touching, whether both sides do, the object's speeds."""
         fingers = {f for f in map(_finger_of, contacts) if f is not None}
         grip = frozenset(fingers | ({"palm"} & contacts))
         both_sides = len({f.split("_")[0] for f in fingers}) == 2
         speed = float(np.linalg.norm(state.linear_velocity_ms))
         spin = float(np.linalg.norm(state.angular_velocity_rads))
+        return grip, both_sides, speed, spin
+
+    def _settled(self, step: int, state, tip_speed_ms: float, contacts: set[str]) -> EndIn | None:
+        """One sample of the settle test; `EndIn` when the grasp is at rest (its docstring)."""
+        grip, both_sides, speed, spin = self._grip_and_motion(state, contacts)
         tensions = self.hooks.tendon.tension_n.tolist()
         if self.settle.sample(speed, spin, tip_speed_ms, grip, both_sides, tensions):
-            self.final_from_step = step + 1
+            self.final_from_step, self._early = step + 1, True
             return EndIn(self.final_window_steps)
         return None
+
+    def _still_settled(self, state, tip_speed_ms: float | None, contacts: set[str]):
+        """A step of an early final window: None while the grasp stays settled, else `RESUME`
+        with the full hold's final window restored and no further early end."""
+        grip, _, speed, spin = self._grip_and_motion(state, contacts)
+        if self.settle.still(speed, spin, tip_speed_ms, grip):
+            return None
+        self.touching, self.palm = {}, False
+        self.final_from_step, self._early, self.settle = self._full_final_from_step, False, None
+        return RESUME
 
     def _tip_speed(self, step: int, t: float) -> float:
         """The fastest fingertip's speed over the last `tip_speed_steps` steps (10 ms).

@@ -19,6 +19,10 @@ when, at every contact sample (10 ms) of a window of `SETTLE_WINDOW_S`:
 The trial then runs its final window (`_FINAL_WINDOW_S` of `harness.trials.acquisition`, every
 step sampled) at once and is classified at its end, exactly as at the end of a full hold: the
 outcome rule and its inputs are the same; only the time at which they are read moves earlier.
+The grasp must stay settled through that window too (`SettleWatch.still`, at every step: the
+same grip, object and fingertips under the same speeds). If it does not (a DART contact pop
+sets the tube moving, say), the early end is withdrawn and the trial runs its full hold, with
+no second early end: a grasp is ended early only after 0.2 s at rest.
 
 The speed threshold is a tenth of the outcome's own (`REST_SPEED_MS`, 5 cm/s): an object or a
 fingertip moving at 5 mm/s for the at most 0.4 s an early end skips goes 2 mm, under half the
@@ -63,6 +67,22 @@ class SettleWatch:
         self.tension_tolerance_n = SETTLED_TENSION_FRACTION * max_tension_n
         self._window: deque[tuple[float, ...]] = deque(maxlen=self.samples_needed)
         self._grip: frozenset[str] | None = None
+
+    def still(
+        self,
+        speed_ms: float,
+        angular_speed_rads: float,
+        fingertip_speed_ms: float | None,
+        grip: frozenset[str],
+    ) -> bool:
+        """After `sample` said settled: the grasp is still at rest with the grip it settled
+        in (`fingertip_speed_ms` None on a step with no fingertip reading)."""
+        return (
+            grip == self._grip
+            and speed_ms < SETTLED_SPEED_MS
+            and angular_speed_rads < SETTLED_ANGULAR_SPEED_RADS
+            and (fingertip_speed_ms is None or fingertip_speed_ms < SETTLED_SPEED_MS)
+        )
 
     def sample(
         self,

@@ -44,6 +44,14 @@ class EndIn:
     steps: int
 
 
+@dataclass(frozen=True)
+class Resume:
+    """An `EndIn` withdrawn: the loop runs to its full length again."""
+
+
+RESUME = Resume()
+
+
 def steps_in(interval_s: float, timestep_s: float) -> int:
     """The whole number of steps nearest to `interval_s` (at least one): the trials' sampling
     intervals are stated in seconds, so that they mean the same time at any `timestep_s`."""
@@ -112,7 +120,7 @@ def run_steps(
     n_steps: int,
     dt_s: float,
     before: Callable[[float], Any],
-    after: Callable[[int, float, Any, Any], Stop | EndIn | None],
+    after: Callable[[int, float, Any, Any], Stop | EndIn | Resume | None],
     *,
     watch: str | None = None,
     start_m: np.ndarray | None = None,
@@ -127,7 +135,8 @@ def run_steps(
         dt_s: the scene's time step [s].
         before: `before(t_s)` sets the step's inputs and returns what `after` needs of them.
         after: `after(step, t_s, inputs, state)` on sampled steps; a `Stop` ends the loop, an
-            `EndIn(n)` ends it n steps later, sampling each of them.
+            `EndIn(n)` ends it n steps later, sampling each of them, and `RESUME` withdraws
+            that end.
         watch: a body whose state after each sampled step is checked for a blow-up and handed
             to `after` (None: no check here, `after` gets None).
         start_m: where `watch` started [m] (the runaway distance counts from there).
@@ -154,6 +163,8 @@ def run_steps(
                 if isinstance(stop, EndIn):
                     if decided is None and step + 1 + stop.steps < end:
                         decided, end, final_from = step, step + 1 + stop.steps, step + 1
+                elif isinstance(stop, Resume):
+                    decided, end, final_from = None, n_steps, n_steps - final_steps
                 elif stop is not None:
                     return Stepped(step, dt_s, stop, decided)
     except ENGINE_FAILURES as exc:

@@ -58,6 +58,7 @@ CHANGES: dict[str, dict[str, Any]] = {
     "timing.timestep_s": {"timing": {"timestep_s": 0.0005}},
     "timing.close_time_s": {"timing": {"close_time_s": 1.2}},
     "timing.hold_time_s": {"timing": {"hold_time_s": 0.6}},
+    "timing.end_when_settled": {"timing": {"end_when_settled": False}},
     "timing.normal_force_n": {"timing": {"normal_force_n": 2.0}},
     "timing.ramp_rate_ns": {"timing": {"ramp_rate_ns": 3.0}},
     "timing.max_squeeze_n": {"timing": {"max_squeeze_n": 5.0}},

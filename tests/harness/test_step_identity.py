@@ -89,7 +89,7 @@ def inputs_digest(trial: AcquisitionTrial, steps: int = _STEPS) -> str:
 @pytest.mark.parametrize(("engine", "case"), _PARAMS)
 def test_trial_outcome_numbers_are_those_before_the_faster_hooks(engine, case):
     expected = EXPECTED[f"{engine}/{case}"]
-    result = run_acquisition(AcquisitionTrial(engine=engine, **CASES[case]))
+    result = run_acquisition(AcquisitionTrial(engine=engine, end_when_settled=False, **CASES[case]))
     assert result.outcome == expected["outcome"]
     assert result.steps == expected["steps"] == _STEPS
     assert result.final_position_m == expected["final_position_m"]  # exact floats
