@@ -70,37 +70,70 @@ def run_pair(trial) -> dict:
     return row
 
 
+def _tally() -> dict:
+    return {
+        "pairs": 0, "ended_early": 0, "changed": [], "peak_moved": 0,
+        "sim_s": {"full": 0.0, "early": 0.0}, "wall_s": {"full": 0.0, "early": 0.0},
+    }  # fmt: skip
+
+
+def _add(tally: dict, row: dict) -> None:
+    tally["pairs"] += 1
+    tally["ended_early"] += row["early_settled_at_s"] == row["early_settled_at_s"]  # not NaN
+    peaks = {row[f"{arm}_peak_fingertip_speed_ms"] for arm in ("full", "early")}
+    tally["peak_moved"] += len(peaks) > 1
+    for arm in ("full", "early"):
+        tally["sim_s"][arm] += row[f"{arm}_sim_time_s"]
+        tally["wall_s"][arm] += row[f"{arm}_wall_time_s"]
+    if row["full_outcome"] != row["early_outcome"]:
+        tally["changed"].append({k: row[k] for k in (
+            "condition", "x_m", "y_m", "mass_kg", "pump_scale", "tilt_deg", "full_outcome",
+            "early_outcome", "early_settled_at_s", "full_peak_fingertip_speed_ms",
+            "early_peak_fingertip_speed_ms", "full_final_palm_gap_m",
+            "early_final_palm_gap_m")})  # fmt: skip
+
+
 def summarise(rows: list[dict]) -> dict:
-    """Per engine: pairs, changed outcomes (listed), time of both arms by outcome, peaks moved."""
+    """Per engine, and per engine and full-hold outcome: pairs, pairs ended early, changed
+    outcomes (listed), simulated and wall time of both arms, fingertip peaks moved."""
     out: dict[str, dict] = {}
     for row in rows:
-        e = out.setdefault(row["engine"], {
-            "pairs": 0, "changed": [], "ended_early": 0, "peak_moved": 0,
-            "sim_s": {"full": 0.0, "early": 0.0}, "wall_s": {"full": 0.0, "early": 0.0},
-            "by_outcome": {},
-        })  # fmt: skip
-        e["pairs"] += 1
-        e["ended_early"] += row["early_settled_at_s"] == row["early_settled_at_s"]  # not NaN
-        e["peak_moved"] += (
-            row["full_peak_fingertip_speed_ms"] != row["early_peak_fingertip_speed_ms"]
-        )
-        for arm in ("full", "early"):
-            e["sim_s"][arm] += row[f"{arm}_sim_time_s"]
-            e["wall_s"][arm] += row[f"{arm}_wall_time_s"]
-        o = e["by_outcome"].setdefault(row["full_outcome"], {
-            "trials": 0, "sim_s_full": 0.0, "sim_s_early": 0.0, "wall_s_full": 0.0,
-            "wall_s_early": 0.0,
-        })  # fmt: skip
-        o["trials"] += 1
-        for arm in ("full", "early"):
-            o[f"sim_s_{arm}"] += row[f"{arm}_sim_time_s"]
-            o[f"wall_s_{arm}"] += row[f"{arm}_wall_time_s"]
-        if row["full_outcome"] != row["early_outcome"]:
-            e["changed"].append({k: row[k] for k in (
-                "condition", "x_m", "y_m", "mass_kg", "pump_scale", "tilt_deg", "full_outcome",
-                "early_outcome", "early_settled_at_s", "full_final_palm_gap_m",
-                "early_final_palm_gap_m")})  # fmt: skip
+        engine = out.setdefault(row["engine"], {**_tally(), "by_outcome": {}})
+        _add(engine, row)
+        _add(engine["by_outcome"].setdefault(row["full_outcome"], _tally()), row)
     return out
+
+
+ENGINE_NAMES = {"mujoco": "MuJoCo", "pybullet": "PyBullet", "dart": "DART", "klampt": "Klamp't"}
+
+
+def markdown_table(summary: dict) -> str:
+    """The summary as the table `docs/measurements.md` shows (checked against the JSON by
+    `tests/test_doc_numbers.py`): one row per engine and full-hold outcome, then the engine's
+    total."""
+    lines = [
+        "| engine | full-hold outcome | trials | ended early | outcomes changed "
+        "| simulated s, full -> early | wall s, full -> early | wall saved |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+
+    def row(name: str, outcome: str, t: dict) -> str:
+        sim, wall = t["sim_s"], t["wall_s"]
+        saved = 100 * (1 - wall["early"] / wall["full"]) if wall["full"] > 0 else 0.0
+        return (
+            f"| {name} | {outcome} | {t['pairs']} | {t['ended_early']} | {len(t['changed'])} "
+            f"| {sim['full']:.0f} -> {sim['early']:.0f} | {wall['full']:.0f} -> "
+            f"{wall['early']:.0f} | {saved:.0f} % |"
+        )
+
+    for engine, name in ENGINE_NAMES.items():
+        if engine not in summary:
+            continue
+        e = summary[engine]
+        for outcome, t in sorted(e["by_outcome"].items()):
+            lines.append(row(name, outcome, t))
+        lines.append(row(f"**{name}**", "**all**", e))
+    return "\n".join(lines)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -110,7 +143,13 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--experiments", nargs="+", default=list(GRASP_EXPERIMENTS))
     parser.add_argument("--engines", nargs="+", default=None, help="default: each file's")
     parser.add_argument("--workers", type=int, default=os.cpu_count() or 1)
+    parser.add_argument(
+        "--table", action="store_true", help="print DIR/summary.json as a table, run nothing"
+    )
     args = parser.parse_args(argv)
+    if args.table:
+        print(markdown_table(json.loads((args.out / "summary.json").read_text())))
+        return 0
     args.out.mkdir(parents=True, exist_ok=True)
     pairs_path = args.out / "pairs.jsonl"
     done: dict[str, dict] = {}
@@ -146,9 +185,9 @@ def main(argv: list[str] | None = None) -> int:
         )
         for outcome, o in sorted(e["by_outcome"].items()):
             print(
-                f"  {outcome:<17} {o['trials']:>4} trials  simulated {o['sim_s_full']:.1f} -> "
-                f"{o['sim_s_early']:.1f} s  wall {o['wall_s_full']:.1f} -> "
-                f"{o['wall_s_early']:.1f} s"
+                f"  {outcome:<17} {o['pairs']:>4} trials, {o['ended_early']:>4} ended early, "
+                f"simulated {o['sim_s']['full']:.1f} -> {o['sim_s']['early']:.1f} s, "
+                f"wall {o['wall_s']['full']:.1f} -> {o['wall_s']['early']:.1f} s"
             )
         for change in e["changed"]:
             print(f"  changed: {change}")

@@ -29,9 +29,8 @@ fingertip moving at 5 mm/s for the at most 0.4 s an early end skips goes 2 mm, u
 5 mm `PULLED_IN_GAP_M` and of the paper's 5 mm grid. DART's NSGS grasps creep at 1-4 mm/s
 through the hold (probed on the PVC tube), so a tighter bound would end none of them; a grasp
 that slides faster, chatters (Klamp't's contact-set flicker) or pops (DART's one-step fingertip
-jumps) fails the test and runs its full hold. Misses and pushed-away objects are not ended
-early: measured on the CI run, they are under 4 % of the trial time
-(`bench/trial_time_budget.py`).
+jumps) fails the test and runs its full hold. Misses and pushed-away objects run in full:
+ending them needs a test that the object is out of every fingertip's reach for good.
 
 `bench/early_end_identity.py` runs the same trials with and without the early end and counts
 the outcomes that change.

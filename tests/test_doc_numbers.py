@@ -1,0 +1,41 @@
+"""The tables `docs/measurements.md` generates from committed bench results are those results."""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+
+import pytest
+
+from suctionbench.harness.paths import REPO_DIR
+
+DOC = (REPO_DIR / "docs" / "measurements.md").read_text(encoding="utf-8")
+BENCH_RESULTS = REPO_DIR / "results" / "bench"
+
+
+def _bench(name: str):
+    spec = importlib.util.spec_from_file_location(name, REPO_DIR / "bench" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def _table_after(marker: str) -> str:
+    lines = DOC[DOC.index(marker) :].splitlines()[1:]
+    start = next(i for i, line in enumerate(lines) if line.startswith("|"))
+    end = next((i for i in range(start, len(lines)) if not lines[i].startswith("|")), len(lines))
+    return "\n".join(lines[start:end])
+
+
+EARLY_END_RESULTS = sorted(p.name for p in BENCH_RESULTS.glob("early_end_*.json"))
+
+
+def test_the_early_end_bench_results_are_committed():
+    assert "early_end_ci.json" in EARLY_END_RESULTS
+
+
+@pytest.mark.parametrize("result", EARLY_END_RESULTS)
+def test_the_early_end_tables_are_the_committed_bench_results(result):
+    summary = json.loads((BENCH_RESULTS / result).read_text(encoding="utf-8"))
+    table = _table_after(f"<!-- generated from results/bench/{result}")
+    assert table == _bench("early_end_identity").markdown_table(summary)
