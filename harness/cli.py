@@ -158,6 +158,7 @@ def _cmd_trial(args) -> int:
         y_m=args.y_m,
         tilt_deg=args.tilt_deg,
         pump_scale=args.pump_scale,
+        end_when_settled=not args.full_hold,
         solver=tuple(sorted(grasp_solver_defaults(args.engine).items())),
     )
     recorder = None
@@ -496,6 +497,12 @@ def build_parser() -> argparse.ArgumentParser:
         choices=("no_hydro", "drag", "drag_suction"),
         default="drag_suction",
         help="water model: none, drag only, or drag and fingertip suction (Sec. IV)",
+    )
+    trial.add_argument(
+        "--full-hold",
+        action="store_true",
+        help="run the whole 0.5 s hold even when the grasp settles before it "
+        "(default: a settled grasp is classified 0.1 s later; harness.trials.settling)",
     )
     trial.add_argument("--json", action="store_true", help="print one JSON object")
     trial.add_argument("--mcap", help="record the trial to this MCAP file")

@@ -46,8 +46,17 @@ def test_centred_tube_prints_one_json_object_and_exits_0(capsys):
     assert main([*ARGS, "--x-m", "0.0"]) == 0
     report = json.loads(capsys.readouterr().out)
     assert KEYS <= set(report)
+    assert report["outcome"] == "power_grasp" and report["peak_suction_n"] == pytest.approx(1.2)
+    # the grasp settles before the hold ends and is classified 0.1 s later
+    assert report["steps"] == pytest.approx(round((report["settled_at_s"] + 0.1) / 1e-3))
+    assert report["steps"] < 1500
+
+
+def test_full_hold_runs_every_step_of_the_hold(capsys):
+    assert main([*ARGS, "--x-m", "0.0", "--full-hold"]) == 0
+    report = json.loads(capsys.readouterr().out)
     assert report["outcome"] == "power_grasp" and report["steps"] == 1500
-    assert report["peak_suction_n"] == pytest.approx(1.2)
+    assert report["settled_at_s"] is None or report["settled_at_s"] != report["settled_at_s"]
 
 
 def test_far_tube_is_a_failed_grasp_exit_1(capsys):

@@ -197,7 +197,7 @@ EXPECTATIONS: dict[str, EngineExpectations] = {
                 "Klamp't combines per-body μ by 0.707 x harmonic mean: three pairs over three "
                 "bodies with these values have no positive per-body solution",
             ),
-            "test_centred_tube_is_grasped_and_one_30cm_away_is_missed": _xfail(
+            "test_centred_tube_held_for_the_full_hold_is_still_grasped": _xfail(
                 "unsettled: in the palm, held by all four fingers, at 0.128 m/s",
                 "contact-set flicker kicks a held tube to 0.2 m/s in 1.2 % of the hold's steps, "
                 "and the last step is one (the tube at y 0 is grasped)",

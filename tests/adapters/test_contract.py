@@ -485,3 +485,13 @@ def test_centred_tube_is_grasped_and_one_30cm_away_is_missed(engine):
     assert all(n > 0 for n in centred.finger_contacts.values())
     assert far.outcome == "missed" and not far.success
     assert 0.5 < centred.closing_time_s < 1.2
+
+
+@pytest.mark.slow
+@over_engines
+def test_centred_tube_held_for_the_full_hold_is_still_grasped(engine):
+    """The same grasp without the early end (harness.trials.settling): classified after the
+    whole 0.5 s hold."""
+    trial = AcquisitionTrial(engine=engine, x_m=0.0, y_m=0.02, end_when_settled=False)
+    full = run_acquisition(trial)
+    assert full.outcome == "power_grasp" and full.steps == 1500
