@@ -99,6 +99,8 @@ def sections(trial) -> dict[str, float]:
     forces (drag, four suction gaps and forces, each applied); then the engine's step.
     """
     adapter, hooks = prepare(trial)
+    # the parts below are `HarnessHooks.__call__` for exactly these hooks
+    assert hooks.finger_water is None and not hooks.switch_friction and hooks.water is not None
     clock, dt = time.perf_counter, trial.timestep_s
     names = ("read_state", "tendon_torques", "set_joint_torques", "water_forces", "engine_step")
     spent = dict.fromkeys(names, 0.0)

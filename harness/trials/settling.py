@@ -54,6 +54,16 @@ SETTLED_TENSION_FRACTION = 0.01
 motor stalled at the cap, or fully wound, holds its tension; one still winding does not)."""
 
 
+def _slow(speed_ms: float, angular_speed_rads: float, fingertip_speed_ms: float | None) -> bool:
+    """The object and the fingertips under the settle speeds (`fingertip_speed_ms` None: no
+    fingertip reading at this step)."""
+    return (
+        speed_ms < SETTLED_SPEED_MS
+        and angular_speed_rads < SETTLED_ANGULAR_SPEED_RADS
+        and (fingertip_speed_ms is None or fingertip_speed_ms < SETTLED_SPEED_MS)
+    )
+
+
 class SettleWatch:
     """Tracks the settle test over a trial's contact samples (module docstring).
 
@@ -76,12 +86,7 @@ class SettleWatch:
     ) -> bool:
         """After `sample` said settled: the grasp is still at rest with the grip it settled
         in (`fingertip_speed_ms` None on a step with no fingertip reading)."""
-        return (
-            grip == self._grip
-            and speed_ms < SETTLED_SPEED_MS
-            and angular_speed_rads < SETTLED_ANGULAR_SPEED_RADS
-            and (fingertip_speed_ms is None or fingertip_speed_ms < SETTLED_SPEED_MS)
-        )
+        return grip == self._grip and _slow(speed_ms, angular_speed_rads, fingertip_speed_ms)
 
     def sample(
         self,
@@ -101,12 +106,7 @@ class SettleWatch:
             both_sides: fingers of both sides touch it.
             tensions_n: the tendon tensions.
         """
-        at_rest = (
-            both_sides
-            and speed_ms < SETTLED_SPEED_MS
-            and angular_speed_rads < SETTLED_ANGULAR_SPEED_RADS
-            and fingertip_speed_ms < SETTLED_SPEED_MS
-        )
+        at_rest = both_sides and _slow(speed_ms, angular_speed_rads, fingertip_speed_ms)
         if not at_rest or grip != self._grip:
             self._window.clear()
             self._grip = grip if at_rest else None
