@@ -32,7 +32,9 @@ Two kinds of control, both the same experiment with one thing changed:
   - ``suction_x10``: the pump's blocked force and free flow ten times the RSRX pump's (the
     largest scale of the paper's Fig. 10, "aggressive suction will be needed to extend the
     grasp region of the most massive objects", Sec. IV-C). A claim that suction does not
-    matter (10 kg, above 2 kg) must fail when suction is strong enough that it would.
+    matter (10 kg, above 2 kg) must fail when suction is strong enough that it would. Those
+    claims are about the masses above `SUCTION_X10_ABOVE_KG` only, so the control runs only
+    those: a lighter object under the strong pump tests none of them.
 """
 
 from __future__ import annotations
@@ -46,6 +48,7 @@ import pandas as pd
 __all__ = [
     "CONTROLS",
     "CONTROL_DIR",
+    "SUCTION_X10_ABOVE_KG",
     "Control",
     "control_experiment",
     "control_run_dir",
@@ -83,6 +86,12 @@ CONTROLS: dict[str, Control] = {
     )
 }
 """Every control a claim may name."""
+
+SUCTION_X10_ABOVE_KG = 2.0
+"""The masses ``suction_x10`` runs: above this. Sec. IV-B finds fingertip suction's gain gone
+"above 2 kg" (and nil at 10 kg); the claims that name the control say so, and every one reads
+masses above 2 kg only (`tests/harness/test_controls.py` checks it), so the strong pump's
+trials of lighter objects would be simulated and never read."""
 
 _SUCTION_PAIRS = (("drag_suction", "drag"), ("suction", "no_suction"))
 
@@ -181,16 +190,34 @@ def control_experiment(experiment: Any, name: str) -> Any | None:
     """The experiment of a run control (a validated `harness.runs.schema.Experiment`), or
     None when the control changes nothing in it.
 
-    ``suction_x10`` scales every pump scale of an acquisition sweep by ten; trials without
-    suction keep their records, so a control run reuses them.
+    ``suction_x10`` scales every pump scale of an acquisition sweep by ten and keeps only the
+    masses above `SUCTION_X10_ABOVE_KG` (None when there are none); trials without suction
+    keep their records, so a control run reuses them.
     """
     if name != "suction_x10":
         raise KeyError(f"{name!r} is not a run control")
     if experiment.kind != "acquisition" or "drag_suction" not in experiment.conditions:
         return None
     data = experiment.model_dump(mode="json")
-    scales = data["sweep"].get("pump_scale") or [1.0]
-    data["sweep"]["pump_scale"] = [round(10.0 * float(s), 9) for s in scales]
+    sweep = data["sweep"]
+    heavy = [
+        float(m)
+        for m in (sweep.get("mass_kg") or [experiment.object.mass_kg])
+        if float(m) > SUCTION_X10_ABOVE_KG
+    ]
+    if not heavy:
+        return None
+    if sweep.get("mass_kg"):
+        sweep["mass_kg"] = heavy
+    rays = sweep.get("rays")
+    if rays and rays.get("mass_kg"):
+        ray_masses = [float(m) for m in rays["mass_kg"] if float(m) > SUCTION_X10_ABOVE_KG]
+        if ray_masses:
+            rays["mass_kg"] = ray_masses
+        else:
+            sweep["rays"] = None
+    scales = sweep.get("pump_scale") or [1.0]
+    sweep["pump_scale"] = [round(10.0 * float(s), 9) for s in scales]
     return type(experiment).model_validate(data)
 
 

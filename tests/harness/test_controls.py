@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import io
 import json
+import math
 
 import pandas as pd
 import pytest
@@ -244,3 +245,87 @@ def test_a_claim_that_stops_discriminating_fails_the_gate(tmp_path):
     report = check_run(run, ci_only=True, baselines_dir=baselines, published=weak)
     row = rows_of(report, "baseline.control.pvc_tube_grid.suction_gain_pct")["mujoco"]
     assert row.verdict == "fail" and "tilt_off was not scored" in row.note
+
+
+def _mass_sweep_table(masses) -> pd.DataFrame:
+    """drag and drag_suction regions per mass: a 3 x 3 block with drag, one row more with
+    suction below 2 kg, the same block above (so every gain is positive or nil); rays at 10 kg
+    whose reach suction does not change."""
+    rows = []
+    for mass in masses:
+        for condition in ("drag", "drag_suction"):
+            ny = 4 if condition == "drag_suction" and mass < 2.0 else 3
+            for i in range(5):
+                for j in range(5):
+                    ok = i < 3 and j < ny
+                    rows.append(
+                        {
+                            "engine": "mujoco",
+                            "condition": condition,
+                            "x_m": round(i * 0.01, 9),
+                            "y_m": round(j * 0.01, 9),
+                            "object_mass_kg": mass,
+                            "tilt_deg": 0.0,
+                            "pump_scale": 10.0,
+                            "success": ok,
+                            "outcome": "power_grasp" if ok else "pushed_away",
+                            "closing_time_s": 1.0,
+                            "trial_key": f"{mass}{condition}{i}{j}",
+                            "trial_order": len(rows),
+                        }
+                    )
+            if mass == 10.0:
+                for angle in (12.0, 30.0):
+                    for radius in (0.02, 0.03):
+                        rows.append(
+                            {
+                                **rows[-1],
+                                "x_m": round(radius * math.cos(math.radians(angle)), 9),
+                                "y_m": round(radius * math.sin(math.radians(angle)), 9),
+                                "success": radius < 0.025,
+                                "outcome": "power_grasp" if radius < 0.025 else "pushed_away",
+                                "ray_angle_deg": angle,
+                                "ray_radius_m": radius,
+                                "trial_key": f"ray{condition}{angle}{radius}",
+                                "trial_order": len(rows),
+                            }
+                        )
+    return pd.DataFrame(rows)
+
+
+def test_every_claim_under_the_strong_pump_reads_only_masses_above_2_kg():
+    """suction_x10 runs the masses above 2 kg only; that is safe only while every claim that
+    names it is computed from those masses alone."""
+    from suctionbench.harness.scoring.controls import SUCTION_X10_ABOVE_KG
+    from suctionbench.harness.scoring.metrics.dispatch import experiment_metrics
+
+    published = load_published()
+    named = [c for c in published.claims if c.control == "suction_x10"]
+    assert {c.experiment for c in named} == {"mass_sweep"} and len(named) == 4
+    params = {"grid_step_m": 0.01, "mirror_x": True}
+    every = _mass_sweep_table([0.05, 0.1, 1.0, 5.0, 10.0])
+    heavy = every[every["object_mass_kg"] > SUCTION_X10_ABOVE_KG]
+    full = experiment_metrics("mass_sweep", every, params)["mujoco"]
+    kept = experiment_metrics("mass_sweep", heavy, params)["mujoco"]
+    for claim in named:
+        assert claim.metric in full, claim.id
+        assert kept[claim.metric] == full[claim.metric], claim.id
+    assert full["suction_gain_pct_at_1kg"] > 0  # the light masses do differ from the heavy
+
+
+@pytest.mark.parametrize("profile", ["quick", "ci", "paper"])
+def test_the_strong_pump_control_runs_the_heavy_masses_at_ten_times_the_pump(profile):
+    from suctionbench.harness.paths import EXPERIMENTS_DIR
+    from suctionbench.harness.runs.schema import load_experiment
+    from suctionbench.harness.scoring.controls import control_experiment
+
+    experiment = load_experiment(EXPERIMENTS_DIR / "mass_sweep.yaml", profile)
+    control = control_experiment(experiment, "suction_x10")
+    heavy = [m for m in experiment.sweep.mass_kg if m > 2.0]
+    assert control.sweep.mass_kg == heavy and heavy
+    assert control.sweep.pump_scale == [10.0]
+    assert control.sweep.rays.mass_kg == [10.0]
+    assert control.sweep.grid == experiment.sweep.grid
+    assert control.conditions == experiment.conditions
+    pvc = load_experiment(EXPERIMENTS_DIR / "pvc_tube_grid.yaml", profile)  # 110 g only
+    assert control_experiment(pvc, "suction_x10") is None
