@@ -95,3 +95,24 @@ def test_the_baselines_readme_quotes_the_held_out_members_of_ci_json():
     assert f"fails {quoted} of the {held['rows_at_stake']:.0f} rows at stake" in text
     rate, allowance = held["rate"], held["allowance"]
     assert f"A mean of {rate:.2f} gives a whole run an allowance of {allowance} rows" in text
+
+
+def _five_mm_gains(text: str, lead: str) -> list[tuple[str, str]]:
+    sentence = " ".join(text.split()).split(lead, 1)[1].split("(paper", 1)[0].split(";", 1)[0]
+    return re.findall(r"([\d.]+) % in (MuJoCo|Klamp't|DART|PyBullet)", sentence)
+
+
+def test_the_engine_findings_quote_the_contact_studys_5_mm_gains():
+    findings = (REPO_DIR / "docs" / "engine_findings.md").read_text(encoding="utf-8")
+    readme_pairs = _five_mm_gains(README, "At the paper's 5 mm the suction gain reads")
+    findings_pairs = _five_mm_gains(findings, "At the paper's 5 mm grid the PVC suction gain is")
+    assert len(findings_pairs) == 4
+    assert sorted(findings_pairs) == sorted(readme_pairs)
+
+
+def test_the_readme_example_is_the_shipped_experiment():
+    import yaml
+
+    block = README.split("```yaml", 1)[1].split("```", 1)[0]
+    shipped = REPO_DIR / "experiments" / "examples" / "light_sphere.yaml"
+    assert yaml.safe_load(block) == yaml.safe_load(shipped.read_text(encoding="utf-8"))
