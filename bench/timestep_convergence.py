@@ -1,15 +1,17 @@
-"""Is the 1 ms step converged? Grasp outcomes at the shipped time step and at half of it.
+"""Is each engine's default step converged? Grasp outcomes at that step and at half of it.
 
-Every acquisition experiment steps at `timing.timestep_s: 0.001`. This runs the CI profile of
-`pvc_tube_grid` (dense 4 cm grid and the bisected 12 and 30 degree rays) in each engine at the
-shipped step and at half of it (the same YAML with only `timing.timestep_s` changed; the
-closing profile, the tendon and the measurement intervals are stated in seconds, so they mean
-the same at either step), and reports per engine, on the trials both steps ran (same
-condition and position; a ray's bisection may sample other radii), how many differ in success
-and in outcome, and the trials' summed wall time at each step.
+Each engine steps at its converged default (`harness/trials/timestep.py`: 1 ms, Klamp't
+0.25 ms) unless an experiment says otherwise. This runs the CI profile of `pvc_tube_grid`
+(dense 4 cm grid and the bisected 12 and 30 degree rays) in each engine at a step and at half
+of it (copies of the YAML with only `timing.timestep_s` set, per engine; the closing profile,
+the tendon and the measurement intervals are stated in seconds, so they mean the same at
+either step), and reports per engine, on the trials both steps ran (same condition and
+position; a ray's bisection may sample other radii), how many differ in success and in
+outcome, and the trials' summed wall time at each step. `--timestep-s` compares one step for
+every engine instead of each engine's default.
 
     .venv/bin/python bench/timestep_convergence.py [--engines mujoco,pybullet,dart,klampt]
-        [--experiment pvc_tube_grid] [--workers N] [--out DIR] [--json]
+        [--timestep-s 0.001] [--experiment pvc_tube_grid] [--workers N] [--out DIR] [--json]
 
 Runs resume from `--out` (default `results/runs/bench-timestep`); the four engines took 8 min
 24 s (976 CPU-s) on 2 cores, Intel Xeon, 2026-12-15, most of it DART and Klamp't. The engines
@@ -25,41 +27,44 @@ import json
 import sys
 from pathlib import Path
 
-from variant_runs import ROOT, flips, run_ci, shipped_experiment, variant_file
+from variant_runs import ROOT, flips, run_ci, variant_file
 
 from suctionbench.adapters import ENGINES
+from suctionbench.harness.trials.timestep import default_timestep_s
 
 
-def experiment_file(name: str, timestep_s: float, out: Path) -> Path:
-    """The shipped experiment, or a copy of it at `timestep_s`."""
-    if shipped_experiment(name)["timing"]["timestep_s"] == timestep_s:
-        return ROOT / "experiments" / f"{name}.yaml"
+def experiment_file(name: str, steps_s: dict[str, float], out: Path) -> Path:
+    """A copy of the shipped experiment whose engines step at `steps_s` (engine -> step)."""
 
     def step(doc: dict) -> None:
-        doc["timing"]["timestep_s"] = timestep_s
+        doc.setdefault("timing", {})["timestep_s"] = dict(steps_s)
 
-    return variant_file(name, f"dt{timestep_s * 1e6:.0f}us", step, out)
+    tag = "_".join(f"{engine}{steps_s[engine] * 1e6:.0f}us" for engine in sorted(steps_s))
+    return variant_file(name, f"dt_{tag}", step, out)
 
 
-def run(name: str, engines: list[str], timestep_s: float, workers: int, out: Path):
-    """The experiment's trials at `timestep_s` (simulated, or resumed from `out`)."""
-    print(f"{name} at {timestep_s * 1e3:g} ms: {','.join(engines)}", file=sys.stderr, flush=True)
-    run_dir = out / f"dt_{timestep_s * 1e6:.0f}us" / name
-    return run_ci(experiment_file(name, timestep_s, out), engines, workers, run_dir)
+def run(name: str, steps_s: dict[str, float], workers: int, out: Path):
+    """The experiment's trials at `steps_s` (simulated, or resumed from `out`)."""
+    engines = list(steps_s)
+    shown = ", ".join(f"{engine} {steps_s[engine] * 1e3:g} ms" for engine in engines)
+    print(f"{name} at {shown}", file=sys.stderr, flush=True)
+    run_dir = out / ("dt_" + "_".join(f"{steps_s[e] * 1e6:.0f}us" for e in engines)) / name
+    return run_ci(experiment_file(name, steps_s, out), engines, workers, run_dir)
 
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--engines", default=",".join(ENGINES))
+    parser.add_argument("--timestep-s", type=float, default=None)
     parser.add_argument("--experiment", default="pvc_tube_grid")
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--out", type=Path, default=ROOT / "results/runs/bench-timestep")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args()
     engines = args.engines.split(",")
-    dt_s = float(shipped_experiment(args.experiment)["timing"]["timestep_s"])
-    full = run(args.experiment, engines, dt_s, args.workers, args.out)
-    half = run(args.experiment, engines, dt_s / 2, args.workers, args.out)
+    steps_s = {e: args.timestep_s or default_timestep_s(e) for e in engines}
+    full = run(args.experiment, steps_s, args.workers, args.out)
+    half = run(args.experiment, {e: dt / 2 for e, dt in steps_s.items()}, args.workers, args.out)
     rows = []
     for engine in engines:
         a, b = full[full["engine"] == engine], half[half["engine"] == engine]
@@ -67,7 +72,7 @@ def main() -> int:
         rows.append(
             {
                 "engine": engine,
-                "timestep_s": dt_s,
+                "timestep_s": steps_s[engine],
                 "trials": len(a),
                 "common_trials": common,
                 "success_flips": success,
@@ -79,16 +84,16 @@ def main() -> int:
     if args.json:
         print(json.dumps({"experiment": args.experiment, "results": rows}))
         return 0
-    dt_ms = dt_s * 1e3
-    print(f"{args.experiment}, CI profile: {dt_ms:g} ms against {dt_ms / 2:g} ms")
+    print(f"{args.experiment}, CI profile: each engine's step against half of it")
     print(
-        f"{'engine':10s} {'common':>7s} {'success flips':>14s} {'outcome flips':>14s} "
-        f"{'wall time (s)':>14s} {'at half step':>13s}"
+        f"{'engine':10s} {'step (ms)':>9s} {'common':>7s} {'success flips':>14s} "
+        f"{'outcome flips':>14s} {'wall time (s)':>14s} {'at half step':>13s}"
     )
     for r in rows:
         print(
-            f"{r['engine']:10s} {r['common_trials']:7d} {r['success_flips']:14d} "
-            f"{r['outcome_flips']:14d} {r['wall_time_s']:14.0f} {r['wall_time_half_step_s']:13.0f}"
+            f"{r['engine']:10s} {r['timestep_s'] * 1e3:9g} {r['common_trials']:7d} "
+            f"{r['success_flips']:14d} {r['outcome_flips']:14d} {r['wall_time_s']:14.0f} "
+            f"{r['wall_time_half_step_s']:13.0f}"
         )
     return 0
 

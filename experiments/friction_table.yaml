@@ -9,7 +9,7 @@ paper: "Sec. V-A, Table I"
 kind: friction
 engines: [mujoco, pybullet, dart, klampt]
 conditions: []
-timing: {timestep_s: 0.001, normal_force_n: 1.0, ramp_rate_ns: 1.0}
+timing: {normal_force_n: 1.0, ramp_rate_ns: 1.0}
 sweep:
   materials: [acrylic, sandpaper]
   media: [air, water, suction]

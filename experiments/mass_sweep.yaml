@@ -8,7 +8,7 @@ kind: acquisition
 engines: [mujoco, pybullet, dart, klampt]
 object: {shape: cylinder, diameter_m: 0.06, length_m: 0.1, mass_kg: 0.1, buoyancy: neutral, material: acrylic}
 conditions: [drag, drag_suction]
-timing: {timestep_s: 0.001, close_time_s: 1.0, hold_time_s: 0.5}
+timing: {close_time_s: 1.0, hold_time_s: 0.5}
 # The refined profiles search the boundary from a 4 cm lattice and grow it past the range
 # wherever the region touches its edge (harness.runs.sampling), so their range only seeds the
 # search. The ci profile samples a fixed 4 cm grid, wide enough that no region reaches its

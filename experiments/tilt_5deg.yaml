@@ -8,7 +8,7 @@ kind: acquisition
 engines: [mujoco, pybullet, dart, klampt]
 object: {shape: cylinder, diameter_m: 0.06, length_m: 0.1, mass_kg: 0.1, buoyancy: neutral, material: acrylic}
 conditions: [drag, drag_suction]
-timing: {timestep_s: 0.001, close_time_s: 1.0, hold_time_s: 0.5}
+timing: {close_time_s: 1.0, hold_time_s: 0.5}
 # Not mirrored: the hand is symmetric only under a half turn about y, which maps a +5 deg tilt
 # at -x onto a -5 deg tilt at +x, so the full x range is swept.
 # The refined profiles search the boundary from a 4 cm lattice and grow it past the range

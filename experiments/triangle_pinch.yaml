@@ -11,7 +11,7 @@ object: {shape: prism, side_length_m: 0.06, length_m: 0.03, mass_kg: 0.03, buoya
 conditions: [no_suction, suction]
 # With suction the pads hold Table I's "water with suction" mu (Sec. V-A, V-B).
 friction_under_suction: true
-timing: {timestep_s: 0.001, normal_force_n: 1.0, ramp_rate_ns: 2.0, max_squeeze_n: 5.5}
+timing: {normal_force_n: 1.0, ramp_rate_ns: 2.0, max_squeeze_n: 5.5}
 # The pinch is a friction-cone test on a free body held by two contacts. DART's default
 # Dantzig solver (a pyramidal cone) holds only 0.8-0.9 of the set mu there: with mu = 0.20 it
 # ejects at 10.5 deg where atan(mu) = 11.3 deg, whereas its one-contact breakaway is exact.

@@ -19,7 +19,7 @@ conditions: [no_suction, suction]
 friction_under_suction: true
 # normal_force_n and ramp_rate_ns are the ideal squeeze's (the tension's, at the orifice);
 # max_squeeze_n sizes the tension cap, as Sec. II-A's 5.5 N maximum pinch with straight fingers.
-timing: {timestep_s: 0.001, normal_force_n: 1.0, ramp_rate_ns: 2.0, max_squeeze_n: 5.5}
+timing: {normal_force_n: 1.0, ramp_rate_ns: 2.0, max_squeeze_n: 5.5}
 # As in triangle_pinch: DART's Dantzig solver holds only 0.8-0.9 of the set mu in a two-sided
 # pinch, NSGS the set mu. MuJoCo's contact stiffness scales with the effective mass of the bodies
 # in contact, and a 26 g finger's tip has about 9 g: with the default 20 ms time constant a few N

@@ -40,12 +40,22 @@ class DriftResult:
     note: str = ""
 
 
+def _dependencies() -> list[str]:
+    """The pinned dependencies: from `pyproject.toml` in a source tree, else from the installed
+    package's metadata (its extras left out)."""
+    pyproject = REPO_DIR / "pyproject.toml"
+    if pyproject.is_file():
+        return tomllib.loads(pyproject.read_text(encoding="utf-8"))["project"]["dependencies"]
+    from importlib.metadata import requires
+
+    return [r for r in requires("suctionbench") or [] if ";" not in r]
+
+
 def pinned_requirements(engine: str, version: str) -> list[str]:
     """The project's pinned dependencies with `engine`'s distribution at `version`."""
-    project = tomllib.loads((REPO_DIR / "pyproject.toml").read_text(encoding="utf-8"))
     dist = DISTRIBUTIONS[engine].lower()
     out = []
-    for requirement in project["project"]["dependencies"]:
+    for requirement in _dependencies():
         name = requirement.split("==")[0].split(">")[0].split("<")[0].strip().lower()
         out.append(f"{DISTRIBUTIONS[engine]}=={version}" if name == dist else requirement)
     return out

@@ -90,3 +90,47 @@ def test_no_module_imports_a_layer_above_its_own(path):
         if _layer(name) in LAYERS and LAYERS.index(_layer(name)) > LAYERS.index(own)
     ]
     assert upward == [], f"{path.name} ({own}) imports upwards: {upward}"
+
+
+SHIPPED_DATA = ("hand_description", "experiments", "results/published", "results/baselines")
+
+
+@pytest.mark.slow
+def test_the_wheel_ships_every_data_file_the_harness_reads(tmp_path):
+    """An installed package finds the hand, the experiments, the claims and the baselines
+    beside its code (`harness/paths.py`), as a source tree does."""
+    subprocess.run(
+        [sys.executable, "-m", "pip", "wheel", str(REPO), "--no-deps", "-q", "-w", str(tmp_path)],
+        check=True,
+        capture_output=True,
+    )
+    import zipfile
+
+    (wheel,) = tmp_path.glob("suctionbench-*.whl")
+    shipped = set(zipfile.ZipFile(wheel).namelist())
+    tracked = subprocess.run(
+        ["git", "-C", str(REPO), "ls-files", *SHIPPED_DATA],
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout.split()
+    wanted = [
+        path
+        for path in tracked
+        if path.endswith((".yaml", ".xacro", ".json")) and "other_machines" not in path
+    ]
+    assert len(wanted) >= 15
+    assert [p for p in wanted if f"suctionbench/{p}" not in shipped] == []
+    assert "suctionbench/results/history/verdicts.csv" in shipped
+
+
+def test_the_hand_is_compiled_into_the_users_cache_when_the_package_is_read_only(
+    monkeypatch, tmp_path
+):
+    from suctionbench.harness import paths
+
+    monkeypatch.setattr(paths.os, "access", lambda path, mode: False)
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    assert paths.hand_build_dir() == tmp_path / "suctionbench" / "hand"
+    monkeypatch.undo()
+    assert paths.hand_build_dir() == REPO / "hand_description" / "build"

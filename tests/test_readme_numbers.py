@@ -78,12 +78,12 @@ def test_the_drift_table_and_its_sentences_are_the_committed_history():
     rows = history[(history["engine"] == "mujoco") & (history["claim"] != "*")]
     latest = rows.sort_values("accepted_utc").groupby(["engine_version", "claim"]).tail(1)
     verdict = latest.pivot(index="claim", columns="engine_version", values="verdict")
+    drift = " ".join((REPO_DIR / "docs" / "drift.md").read_text(encoding="utf-8").split())
     gained = ((verdict["3.3.7"] == "fail") & (verdict["4.0.1"] == "pass")).sum()
-    assert f"3.3.7 fails {gained} claims that 4.0.1 passes" in " ".join(README.split())
+    assert f"3.3.7 fails {gained} claims that 4.0.1 passes" in drift
     gain = latest.pivot(index="claim", columns="engine_version", values="simulated")
     gain = gain.loc["pvc_tube_grid.suction_gain_pct"]
-    text = " ".join(README.split())
-    assert f"suction gain at {gain['3.17.0']:.1f} % (4.0.1: {gain['4.0.1']:.1f} %" in text
+    assert f"suction gain falls {gain['3.17.0']:.1f} → {gain['4.0.1']:.1f} %" in drift
 
 
 def test_the_baselines_readme_quotes_the_held_out_members_of_ci_json():
@@ -116,3 +116,37 @@ def test_the_readme_example_is_the_shipped_experiment():
     block = README.split("```yaml", 1)[1].split("```", 1)[0]
     shipped = REPO_DIR / "experiments" / "examples" / "light_sphere.yaml"
     assert yaml.safe_load(block) == yaml.safe_load(shipped.read_text(encoding="utf-8"))
+
+
+def test_the_timings_table_is_the_committed_measurements():
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(
+        "timings_table", REPO_DIR / "bench" / "timings_table.py"
+    )
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    data = json.loads((REPO_DIR / "results" / "bench" / "timings.json").read_text("utf-8"))
+    assert {"make reproduce"} <= {run["command"] for run in data["runs"]}
+    marker = "<!-- generated from results/bench/timings.json"
+    block = README.split(marker, 1)[1].split("\n", 1)[1]
+    rendered = module.render(data)
+    assert block[: len(rendered)] == rendered
+    assert block[len(rendered) : len(rendered) + 2] == "\n\n"
+
+
+def test_a_time_log_gives_the_elapsed_and_cpu_seconds(tmp_path):
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location(
+        "timings_table", REPO_DIR / "bench" / "timings_table.py"
+    )
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    log = (
+        "\tUser time (seconds): 6000.50\n\tSystem time (seconds): 297.50\n"
+        "\tElapsed (wall clock) time (h:mm:ss or m:ss): 55:12.67\n"
+    )
+    assert module.parse_time_log(log) == (3312.67, 6298.0)
+    hours = log.replace("55:12.67", "1:02:03")
+    assert module.parse_time_log(hours)[0] == 3723.0

@@ -10,7 +10,7 @@ kind: acquisition
 engines: [mujoco, pybullet, dart, klampt]
 object: {shape: sphere, diameter_m: 0.05, mass_kg: 0.04, buoyancy: neutral, material: acrylic}
 conditions: [drag, drag_suction]
-timing: {timestep_s: 0.001, close_time_s: 1.0, hold_time_s: 0.5}
+timing: {close_time_s: 1.0, hold_time_s: 0.5}
 sweep:
   grid:
     x_m: {start: 0.0, stop: 0.12, step: 0.02}

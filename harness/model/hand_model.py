@@ -1,7 +1,8 @@
 """The RSRX hand compiled from its one xacro, cached, and described by name.
 
 `compile_urdf` turns `hand_description/rsrx_hand.urdf.xacro` into URDF with xacrodoc (no ROS)
-and caches it under `hand_description/build/`, keyed by a hash of the xacro and its arguments,
+and caches it under `hand_description/build/` (the user's cache folder when the package is not
+writable, `harness.paths.hand_build_dir`), keyed by a hash of the xacro and its arguments,
 written atomically so parallel workers never read half a file.
 """
 
@@ -15,11 +16,12 @@ import xml.etree.ElementTree as ET
 from functools import lru_cache
 from pathlib import Path
 
+from suctionbench.harness._files import readable_mode
 from suctionbench.harness.model.scene import HandSpec
-from suctionbench.harness.paths import HAND_DIR
+from suctionbench.harness.paths import HAND_DIR, hand_build_dir
 
 XACRO_PATH = HAND_DIR / "rsrx_hand.urdf.xacro"
-BUILD_DIR = HAND_DIR / "build"
+BUILD_DIR = hand_build_dir()
 FINGERS = ("left_rear", "left_front", "right_rear", "right_front")
 
 
@@ -57,6 +59,7 @@ def compile_urdf(args: dict[str, str | float | int] | None = None) -> Path:
     fd, tmp = tempfile.mkstemp(dir=BUILD_DIR, suffix=".urdf.tmp")
     with os.fdopen(fd, "w") as f:
         f.write(text)
+    os.chmod(tmp, readable_mode())
     os.replace(tmp, out)
     return out
 

@@ -303,10 +303,18 @@ class HandSpecIn(_Strict):
     mechanics: dict[str, float | list[float]] = {}
 
 
+_Timestep = Annotated[float, Field(gt=0.0, le=0.01)]
+
+
 class Timing(_Strict):
     """Time step and the phases of a trial."""
 
-    timestep_s: Annotated[float, Field(gt=0.0, le=0.01)] = 1e-3
+    timestep_s: _Timestep | dict[str, _Timestep] | None = Field(
+        default=None,
+        description="the step [s]: one number for every engine, or one per engine "
+        "({klampt: 0.00025, mujoco: 0.001}); an engine not given runs at its converged "
+        "default (harness.trials.timestep: 1 ms, Klamp't 0.25 ms)",
+    )
     close_time_s: PositiveFloat = 1.0
     hold_time_s: NonNegativeFloat = 0.5
     end_when_settled: bool = Field(
@@ -317,6 +325,27 @@ class Timing(_Strict):
     normal_force_n: PositiveFloat = 1.0
     ramp_rate_ns: PositiveFloat = 1.0
     max_squeeze_n: PositiveFloat = 5.5
+
+    @field_validator("timestep_s")
+    @classmethod
+    def _known_step_engines(cls, timestep_s):
+        if isinstance(timestep_s, dict):
+            unknown = sorted(set(timestep_s) - set(ENGINES))
+            if unknown:
+                raise ValueError(
+                    f"timestep for unknown engine(s) {', '.join(map(repr, unknown))}; "
+                    f"valid: {', '.join(ENGINES)}"
+                )
+        return timestep_s
+
+    def timestep_for(self, engine: str) -> float:
+        """The step `engine`'s trials run at [s]: the one given for it, or its default."""
+        from suctionbench.harness.trials.timestep import default_timestep_s
+
+        given = self.timestep_s
+        if isinstance(given, dict):
+            given = given.get(engine)
+        return default_timestep_s(engine) if given is None else float(given)
 
 
 class Experiment(_Strict):

@@ -153,6 +153,7 @@ def write_baseline(
     published: PublishedResults | None = None,
     reasons: Mapping[str, str] | None = None,
     ensemble: Sequence[str | Path] = (),
+    baselines_dir: str | Path = DEFAULT_BASELINES_DIR,
 ) -> Path:
     """Accepts a run's numbers and verdicts as the new baseline of its profile.
 
@@ -164,7 +165,7 @@ def write_baseline(
 
     Args:
         run_dir: A finished run directory.
-        path: Where to write; default ``results/baselines/<profile>.json``.
+        path: Where to write; default ``<baselines_dir>/<profile>.json``.
         tolerance_rel: Allowed relative change of a metric before ``check`` flags it.
         tolerance_abs: Absolute floor of the allowed change (metrics whose value is 0).
         published: The claims (default ``results/published/stuart2019.yaml``).
@@ -172,6 +173,8 @@ def write_baseline(
         ensemble: The run's perturbed members (``reproduce --perturb K``): the baseline
             stores how far each metric and verdict moved among them
             (`harness.scoring.sensitivity`), from which ``check`` takes its tolerances.
+        baselines_dir: The folder of baselines, when ``path`` is not given (default the
+            shipped ``results/baselines``).
 
     Returns:
         The file written.
@@ -187,7 +190,7 @@ def write_baseline(
             raise ValueError(f"{name} must be finite and >= 0, got {tol!r}")
     run = load_run(run_dir)
     published = published or load_published()
-    out_path = Path(path) if path is not None else baseline_path(DEFAULT_BASELINES_DIR, run.profile)
+    out_path = Path(path) if path is not None else baseline_path(baselines_dir, run.profile)
     ci_only = run.profile == "ci"
     report = score_run(run, published, ci_only=ci_only)
     members = [_member(run, m) for m in ensemble]

@@ -112,6 +112,7 @@ def check_run(
     baselines_dir: str | Path | None = None,
     published: PublishedResults | None = None,
     repeats: Sequence[str | Path] = (),
+    require_baseline: bool = False,
 ) -> CheckReport:
     """Scores every claim of the run's experiments for every engine (module docstring).
 
@@ -125,12 +126,15 @@ def check_run(
         repeats: More runs of the same profile (perturbed members, another machine's runs):
             each unstable verdict of the baseline is then gated on its pass frequency over
             all the runs (``baseline.frequency.<claim>`` rows, `frequency_rows`).
+        require_baseline: A missing ``<profile>.json`` is an error, not a note (the user
+            named the folder: ``check --baselines DIR``).
 
     Returns:
         The report; its ``exit_code`` is the ``check`` exit code.
 
     Raises:
-        RunDirError: The directory is not a run directory (one-line message).
+        RunDirError: The directory is not a run directory, or a required baseline is missing
+            (one-line message).
     """
     run = load_run(run_dir)
     published = published or load_published()
@@ -138,6 +142,11 @@ def check_run(
     if baselines_dir is None:
         return report
     path = baseline_path(baselines_dir, run.profile)
+    if not path.is_file() and require_baseline:
+        raise RunDirError(
+            f"{path}: no baseline for profile {run.profile or 'default'} (write one with "
+            f"check {run_dir} --accept --baselines {baselines_dir})"
+        )
     if not path.is_file():
         report.notes.append(f"no baseline {path} for profile {run.profile or 'default'}")
         return report
@@ -339,6 +348,7 @@ def run_check(
     stdout: TextIO | None = None,
     stderr: TextIO | None = None,
     repeats: Sequence[str | Path] = (),
+    require_baseline: bool = False,
 ) -> int:
     """What ``suctionbench check RUN_DIR [--json] [--ci] [--repeats RUN ...]`` does; returns
     the exit code.
@@ -359,7 +369,13 @@ def run_check(
     stdout = stdout or sys.stdout
     stderr = stderr or sys.stderr
     try:
-        report = check_run(run_dir, ci_only=ci_only, baselines_dir=baselines_dir, repeats=repeats)
+        report = check_run(
+            run_dir,
+            ci_only=ci_only,
+            baselines_dir=baselines_dir,
+            repeats=repeats,
+            require_baseline=require_baseline,
+        )
     except RunDirError as exc:
         print(f"suctionbench: error: {exc}", file=stderr)
         return 2
@@ -400,6 +416,7 @@ def run_accept(
     stdout: TextIO | None = None,
     stderr: TextIO | None = None,
     ensemble: Sequence[str | Path] = (),
+    baselines_dir: str | Path = DEFAULT_BASELINES_DIR,
 ) -> int:
     """What ``suctionbench check RUN_DIR --accept [--ensemble RUN ...]`` does; returns the
     exit code (0 or 2)."""
@@ -407,7 +424,12 @@ def run_accept(
     stderr = stderr or sys.stderr
     try:
         path = write_baseline(
-            run_dir, baseline_file, tolerance_rel, reasons=reasons, ensemble=ensemble
+            run_dir,
+            baseline_file,
+            tolerance_rel,
+            reasons=reasons,
+            ensemble=ensemble,
+            baselines_dir=baselines_dir,
         )
     except (RunDirError, ValueError) as exc:  # MissingReasonError is a ValueError
         print(f"suctionbench: error: {exc}", file=stderr)
@@ -489,6 +511,12 @@ def run_from_args(args: argparse.Namespace) -> int:
             file=sys.stderr,
         )
         return 2
+    if args.baselines is not None and args.no_baseline:
+        print(
+            "suctionbench: error: --baselines and --no-baseline exclude each other", file=sys.stderr
+        )
+        return 2
+    baselines_dir = DEFAULT_BASELINES_DIR if args.baselines is None else args.baselines
     if args.accept:
         try:
             reasons = parse_reasons(args.reason, args.reasons)
@@ -497,10 +525,22 @@ def run_from_args(args: argparse.Namespace) -> int:
             return 2
         tolerance = DEFAULT_TOLERANCE_REL if args.tolerance_rel is None else args.tolerance_rel
         return run_accept(
-            args.run_dir, args.baseline_file, tolerance, reasons, ensemble=args.ensemble
+            args.run_dir,
+            args.baseline_file,
+            tolerance,
+            reasons,
+            ensemble=args.ensemble,
+            baselines_dir=baselines_dir,
         )
-    baselines = None if args.no_baseline else DEFAULT_BASELINES_DIR
-    return run_check(args.run_dir, args.json, args.ci, baselines, repeats=args.repeats)
+    baselines = None if args.no_baseline else baselines_dir
+    return run_check(
+        args.run_dir,
+        args.json,
+        args.ci,
+        baselines,
+        repeats=args.repeats,
+        require_baseline=args.baselines is not None,
+    )
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -24,6 +24,14 @@ def add_check_arguments(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument("--no-baseline", action="store_true", help="skip the baseline check")
     parser.add_argument(
+        "--baselines",
+        default=None,
+        metavar="DIR",
+        help="the folder of <profile>.json baselines to compare with and, with --accept, to "
+        "write to: a project's own, for its own experiments (default: the shipped "
+        "results/baselines, the paper's)",
+    )
+    parser.add_argument(
         "--repeats",
         nargs="+",
         default=[],

@@ -47,6 +47,7 @@ from suctionbench.harness.trials.stepping import (
     run_steps,
     steps_in,
 )
+from suctionbench.harness.trials.timestep import resolve_timestep
 
 __all__ = ["CONDITIONS", "OUTCOMES", "SUCCESS", "AcquisitionTrial", "TrialResult", "classify"]
 
@@ -101,7 +102,7 @@ class AcquisitionTrial:
     finger_hydrodynamics: bool = False
     friction_state: str = "static"
     friction_under_suction: bool = False
-    timestep_s: float = 1e-3
+    timestep_s: float | None = None
     close_time_s: float = 1.0
     hold_time_s: float = 0.5
     end_when_settled: bool = True
@@ -111,6 +112,7 @@ class AcquisitionTrial:
     seed: int = 0
 
     def __post_init__(self):
+        resolve_timestep(self)
         if self.condition not in CONDITIONS:
             raise ValueError(
                 f"unknown condition {self.condition!r}; valid: {', '.join(CONDITIONS)}"

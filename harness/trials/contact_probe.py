@@ -63,6 +63,7 @@ from suctionbench.harness.trials.friction import (
     PLATE_HALF_EXTENTS_M,
 )
 from suctionbench.harness.trials.stepping import DIVERGED, ENGINE_FAILURES
+from suctionbench.harness.trials.timestep import resolve_timestep
 
 OUTCOMES = ("static", "moving", "diverged")
 SURFACES = ("plate", "tube")
@@ -111,11 +112,12 @@ class ContactProbeTrial:
     orifice_diameter_m: float = Orifice().diameter_m
     pad_width_m: float = Orifice().pad_width_m
     density_kgm3: float = WATER_DENSITY_KGM3
-    timestep_s: float = 1e-3
+    timestep_s: float | None = None
     seed: int = 0
     solver: tuple[tuple[str, Any], ...] = ()
 
     def __post_init__(self):
+        resolve_timestep(self)
         if self.surface not in SURFACES:
             raise ValueError(f"unknown surface {self.surface!r}; valid: {', '.join(SURFACES)}")
         if not (self.normal_force_n > 0.0 and self.perturbation > 0.0 and self.hold_time_s > 0.0):

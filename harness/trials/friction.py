@@ -53,6 +53,7 @@ from suctionbench.harness.physics import (
 from suctionbench.harness.trials import rig
 from suctionbench.harness.trials.perturbation import perturbed
 from suctionbench.harness.trials.stepping import Stop, run_steps
+from suctionbench.harness.trials.timestep import resolve_timestep
 
 OUTCOMES = ("slid", "no_slip", "diverged")
 
@@ -91,7 +92,7 @@ class FrictionTrial:
     medium: str
     normal_force_n: float = 1.0
     ramp_rate_ns: float = 1.0
-    timestep_s: float = 1e-3
+    timestep_s: float | None = None
     seed: int = 0
     solver: tuple[tuple[str, Any], ...] = ()
     max_force_n: float = Pump().max_force_n
@@ -100,6 +101,7 @@ class FrictionTrial:
     extra_time_s: float = 0.5
 
     def __post_init__(self):
+        resolve_timestep(self)
         if self.material not in FRICTION_MATERIALS:
             raise ValueError(
                 f"unknown material {self.material!r}; valid: {', '.join(FRICTION_MATERIALS)}"

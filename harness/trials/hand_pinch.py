@@ -107,6 +107,7 @@ from suctionbench.harness.trials import rig
 from suctionbench.harness.trials.perturbation import perturbed
 from suctionbench.harness.trials.pinch_contact import PrismContact
 from suctionbench.harness.trials.stepping import Stop, run_steps, steps_in
+from suctionbench.harness.trials.timestep import resolve_timestep
 
 CONDITIONS = ("no_suction", "suction")
 OUTCOMES = ("held", "ejected", "ejected_initial", "diverged")
@@ -222,11 +223,12 @@ class HandPinchTrial(PrismContact):
     friction_under_suction: bool = True
     initial_hold_s: float = 0.3
     final_hold_s: float = 0.2
-    timestep_s: float = 1e-3
+    timestep_s: float | None = None
     seed: int = 0
     solver: tuple[tuple[str, Any], ...] = ()
 
     def __post_init__(self):
+        resolve_timestep(self)
         for kind, value, valid in (
             ("condition", self.condition, CONDITIONS),
             ("friction_state", self.friction_state, FRICTION_STATES),

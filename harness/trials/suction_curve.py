@@ -44,6 +44,7 @@ from suctionbench.harness.physics import (
 from suctionbench.harness.trials import rig
 from suctionbench.harness.trials.perturbation import perturbed
 from suctionbench.harness.trials.stepping import DIVERGED, ENGINE_FAILURES
+from suctionbench.harness.trials.timestep import resolve_timestep
 
 OUTCOMES = ("ok", "diverged")
 MEASURED_FRAME = "left_rear_orifice"
@@ -82,9 +83,12 @@ class SuctionCurveTrial:
     orifice_diameter_m: float = Orifice().diameter_m
     pad_width_m: float = Orifice().pad_width_m
     density_kgm3: float = WATER_DENSITY_KGM3
-    timestep_s: float = 1e-3
+    timestep_s: float | None = None
     seed: int = 0
     solver: tuple[tuple[str, Any], ...] = ()
+
+    def __post_init__(self):
+        resolve_timestep(self)
 
     def suction_model(self) -> SuctionModel:
         """The fingertip suction law of eq. (5) for this trial's pump and orifice."""
