@@ -280,3 +280,19 @@ def test_report_on_a_foreign_directory_raises(tmp_path):
 
     with pytest.raises(RunDirError):
         write_report(tmp_path)
+
+
+def test_the_report_names_each_engines_time_step_and_the_contact(tmp_path):
+    run = make_reproduce_run(tmp_path / "run")
+    table_path = run / "pvc_tube_grid" / "trials.parquet"
+    table = pd.read_parquet(table_path)
+    table["timestep_s"] = [5e-4 if e == "dart" else 1e-3 for e in table["engine"]]
+    table.to_parquet(table_path)
+    head = write_report(run).read_text().split("**Headline", 1)[0]
+    steps = {
+        line.split(":")[0][2:]: line.rsplit("; time step ", 1)[1]
+        for line in head.splitlines()
+        if "; time step " in line
+    }
+    assert steps == {"dart": "0.5 ms", "mujoco": "1 ms"}
+    assert "- contact: default (" in head

@@ -98,8 +98,15 @@ def write_report(
     lines.append("")
     lines.append(f"- run directory: `{run.path}` ({run.kind} run)")
     lines.append(f"- profile: {run.profile or '-'}")
+    steps = _steps(run)
+    contacts = ", ".join(_contacts(run)) or "default"
     for engine, version in sorted(versions.items()):
-        lines.append(f"- {engine}: {version}")
+        step = steps.get(engine)
+        lines.append(f"- {engine}: {version}" + (f"; time step {step}" if step else ""))
+    lines.append(
+        f"- contact: {contacts} (`default`: each engine's own contact softness; `matched`: "
+        "the probe-matched settings of `adapters/contact_profiles.py`)"
+    )
     lines.append("")
     lines += _headline_section(report)
     lines += _known_section(report, published)
@@ -125,6 +132,30 @@ def write_report(
     path = run.path / REPORT_FILE
     path.write_text("\n".join(lines).rstrip() + "\n", encoding="utf-8")
     return path
+
+
+def _steps(run: RunData) -> dict[str, str]:
+    """Engine -> the time steps its trials ran at, e.g. ``1 ms`` (every row records its own)."""
+    out: dict[str, set[float]] = {}
+    for data in run.experiments.values():
+        df = data.table
+        if df is None or "timestep_s" not in df.columns:
+            continue
+        for engine, step in zip(df["engine"], df["timestep_s"], strict=True):
+            if isinstance(step, float) and step > 0.0:
+                out.setdefault(str(engine), set()).add(step)
+    return {e: ", ".join(f"{v * 1e3:g}" for v in sorted(s)) + " ms" for e, s in out.items()}
+
+
+def _contacts(run: RunData) -> list[str]:
+    """The contact settings (`contact:`) of the run's experiments."""
+    found = set()
+    for data in run.experiments.values():
+        meta = (data.info or {}).get("metadata")
+        experiment = meta.get("experiment") if isinstance(meta, dict) else None
+        if isinstance(experiment, dict):
+            found.add(str(experiment.get("contact", "default")))
+    return sorted(found)
 
 
 def _versions(run: RunData) -> dict[str, str]:
