@@ -304,6 +304,19 @@ class HandSpecIn(_Strict):
 
 
 _Timestep = Annotated[float, Field(gt=0.0, le=0.01)]
+MAX_TIMESTEP_S = 0.01
+
+
+def _step_s(value: Any, what: str) -> float:
+    """A time step in (0, 0.01] s, else a one-line error saying which step and why."""
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise ValueError(
+            f"{what} must be a number of seconds, or one per engine ({{klampt: 0.00025}}); "
+            f"got {value!r}"
+        )
+    if not (0.0 < value <= MAX_TIMESTEP_S):
+        raise ValueError(f"{what} must be in (0, {MAX_TIMESTEP_S}] s, got {value!r}")
+    return float(value)
 
 
 class Timing(_Strict):
@@ -326,9 +339,12 @@ class Timing(_Strict):
     ramp_rate_ns: PositiveFloat = 1.0
     max_squeeze_n: PositiveFloat = 5.5
 
-    @field_validator("timestep_s")
+    @field_validator("timestep_s", mode="before")
     @classmethod
-    def _known_step_engines(cls, timestep_s):
+    def _one_step_or_one_per_engine(cls, timestep_s):
+        """One message for either form, naming the engine whose step is wrong."""
+        if timestep_s is None:
+            return None
         if isinstance(timestep_s, dict):
             unknown = sorted(set(timestep_s) - set(ENGINES))
             if unknown:
@@ -336,7 +352,8 @@ class Timing(_Strict):
                     f"timestep for unknown engine(s) {', '.join(map(repr, unknown))}; "
                     f"valid: {', '.join(ENGINES)}"
                 )
-        return timestep_s
+            return {e: _step_s(step, f"the step of {e}") for e, step in timestep_s.items()}
+        return _step_s(timestep_s, "the step")
 
     def timestep_for(self, engine: str) -> float:
         """The step `engine`'s trials run at [s]: the one given for it, or its default."""

@@ -54,9 +54,19 @@ def test_the_experiments_step_reaches_each_engines_trials(timing, expected):
     assert _steps(timing) == {engine: {step} for engine, step in expected.items()}
 
 
-def test_a_step_for_an_unknown_engine_is_one_line_and_exit_2(tmp_path):
+@pytest.mark.parametrize(
+    ("step", "message"),
+    [
+        ("{klamp: 0.0005}", "timestep for unknown engine(s) 'klamp'; valid: "),
+        ("0.02", "timing.timestep_s: the step must be in (0, 0.01] s, got 0.02"),
+        ("{klampt: -1}", "timing.timestep_s: the step of klampt must be in (0, 0.01] s, got -1"),
+        ("fast", "timing.timestep_s: the step must be a number of seconds, or one per engine"),
+    ],
+    ids=["unknown_engine", "too_long", "negative_for_one_engine", "not_a_number"],
+)
+def test_a_bad_step_is_one_line_naming_file_field_and_engine_and_exit_2(tmp_path, step, message):
     text = LIGHT_SPHERE.read_text(encoding="utf-8").replace(
-        "timing: {", "timing: {timestep_s: {klamp: 0.0005}, "
+        "timing: {", f"timing: {{timestep_s: {step}, "
     )
     path = tmp_path / "bad_step.yaml"
     path.write_text(text, encoding="utf-8")
@@ -67,4 +77,4 @@ def test_a_step_for_an_unknown_engine_is_one_line_and_exit_2(tmp_path):
     )
     assert done.returncode == 2
     (line,) = done.stderr.strip().splitlines()
-    assert "bad_step.yaml" in line and "timing.timestep_s" in line and "'klamp'" in line
+    assert line.startswith(f"{path}:13: timing.timestep_s: ") and message in line
