@@ -30,6 +30,13 @@ from suctionbench.harness.model.geometry import ClosestPoint
 from suctionbench.harness.model.scene import BodySpec, BodyState
 from suctionbench.harness.physics import CYLINDER_DRAG_COEFFICIENT, WATER_DENSITY_KGM3, SuctionModel
 
+BLOWN_UP_SPEED_MS = 1e3
+"""An object faster than this (summed axis speeds) has blown up: 50 times the runaway speed the
+trials' sampled checks use (`harness.trials.divergence`), so it decides no trial those checks
+would not, but it is checked at every step the drag is computed, before a non-finite force
+reaches the engine (an overflowing velocity makes Klamp't's ODE abort the whole process). The
+step raises `FloatingPointError`, which the stepping loop records as `diverged`."""
+
 
 class ProjectedArea:
     """Area (m^2) of a body projected on the plane normal to a unit body-frame direction.
@@ -198,13 +205,17 @@ class WaterForces:
         force = None
         if self.drag:
             v = state.linear_velocity_ms
+            vx, vy, vz = v.tolist()
+            if not abs(vx) + abs(vy) + abs(vz) < BLOWN_UP_SPEED_MS:  # NaN lands here too
+                raise FloatingPointError(
+                    f"object speed {abs(vx) + abs(vy) + abs(vz):.3g} m/s: the state has blown up"
+                )
             speed = math.sqrt(v @ v)
             if speed > 0.0:
                 lx, ly, lz = (v @ rotation).tolist()
                 area = self.projected_area.of(lx / speed, ly / speed, lz / speed)
                 self.drag_n = self.half_rho_cd * area * speed * speed
                 scale = -self.half_rho_cd * area * speed
-                vx, vy, vz = v.tolist()
                 force = (vx * scale, vy * scale, vz * scale)
             else:
                 self.drag_n = 0.0

@@ -47,3 +47,22 @@ def test_drag_opposes_velocity_with_eq_1_magnitude():
     expected = drag_force(0.5, 0.048 * 0.1)
     assert np.linalg.norm(force) == pytest.approx(expected, rel=1e-12)
     np.testing.assert_allclose(force / np.linalg.norm(force), [-0.6, 0.8, 0.0], atol=1e-12)
+
+
+@pytest.mark.parametrize("speed_ms", [1e200, math.inf, math.nan, 2e3])
+def test_a_blown_up_velocity_raises_before_any_force_reaches_the_engine(speed_ms):
+    """An overflowing velocity would become a non-finite drag force (Klamp't's ODE then aborts
+    the process); the hook raises FloatingPointError, which the stepping loop records as
+    `diverged`."""
+    tube = make_body("object", "cylinder", {"radius_m": 0.024, "length_m": 0.1}, 0.11)
+    water = WaterForces(tube, (), suction=None, drag=True)
+    state = BodyState(
+        np.zeros(3), np.array([1.0, 0, 0, 0]), np.array([speed_ms, 0.0, 0.0]), np.zeros(3)
+    )
+    adapter = _Recorder()
+    with pytest.raises(FloatingPointError, match="the state has blown up"):
+        water.apply(adapter, state, np.eye(3))
+    assert adapter.calls == []
+    fast = BodyState(np.zeros(3), np.array([1.0, 0, 0, 0]), np.array([900.0, 0, 0]), np.zeros(3))
+    water.apply(adapter, fast, np.eye(3))  # fast, but not blown up: drag as usual
+    assert len(adapter.calls) == 1
