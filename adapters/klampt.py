@@ -429,6 +429,12 @@ class KlamptAdapter(AdapterBase):
                 self._controller.setTorque(self._tau.tolist())
         for body, weight in self._weights:
             body.applyWrench(weight, [0.0, 0.0, 0.0])
+        # A state that has run away makes ODE's quaternion normalisation abort the process
+        # inside the next `simulate` (no exception to catch); the trials sample `diverged()`
+        # every 10 ms, so check it before each step and raise what the stepping loop records
+        # as `diverged`.
+        if self._steps and self.diverged():
+            raise FloatingPointError("Klamp't state non-finite or running away before the step")
         self._sim.simulate(self._dt)
         self._steps += 1
 

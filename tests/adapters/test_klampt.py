@@ -395,3 +395,20 @@ def test_cli_misses_the_tube_30cm_away_printing_only_json():
     assert proc.returncode == 1
     assert proc.stderr == "" and len(proc.stdout.splitlines()) == 1
     assert json.loads(proc.stdout)["outcome"] == "missed"
+
+
+def test_a_runaway_state_raises_before_the_step_instead_of_aborting_in_ode():
+    """ODE aborts the process on a non-finite quaternion inside `simulate`; the adapter checks
+    its state before each step and raises what the stepping loop records as `diverged`."""
+    adapter = _built(Scene(bodies=(_tube(),)))
+    adapter.step()
+    s = adapter.body_state("object")
+    adapter.set_body_state(
+        "object",
+        BodyState(s.position_m, s.quat_wxyz, np.array([1e200, 0, 0]), s.angular_velocity_rads),
+    )
+    with pytest.raises(FloatingPointError, match="running away"):
+        adapter.step()
+    adapter.reset()
+    adapter.step()
+    adapter.step()  # a reset state steps again
