@@ -134,17 +134,24 @@ def write_report(
     return path
 
 
-def _steps(run: RunData) -> dict[str, str]:
-    """Engine -> the time steps its trials ran at, e.g. ``1 ms`` (every row records its own)."""
-    out: dict[str, set[float]] = {}
+def _per_engine(run: RunData, column: str, keep) -> dict[str, set]:
+    """Engine -> the distinct values of `column` over its rows in every experiment (those for
+    which `keep(value)` holds)."""
+    out: dict[str, set] = {}
     for data in run.experiments.values():
         df = data.table
-        if df is None or "timestep_s" not in df.columns:
+        if df is None or column not in df.columns:
             continue
-        for engine, step in zip(df["engine"], df["timestep_s"], strict=True):
-            if isinstance(step, float) and step > 0.0:
-                out.setdefault(str(engine), set()).add(step)
-    return {e: ", ".join(f"{v * 1e3:g}" for v in sorted(s)) + " ms" for e, s in out.items()}
+        for engine, value in zip(df["engine"], df[column], strict=True):
+            if keep(value):
+                out.setdefault(str(engine), set()).add(value)
+    return out
+
+
+def _steps(run: RunData) -> dict[str, str]:
+    """Engine -> the time steps its trials ran at, e.g. ``1 ms`` (every row records its own)."""
+    steps = _per_engine(run, "timestep_s", lambda v: isinstance(v, float) and v > 0.0)
+    return {e: ", ".join(f"{v * 1e3:g}" for v in sorted(s)) + " ms" for e, s in steps.items()}
 
 
 def _contacts(run: RunData) -> list[str]:
@@ -159,12 +166,5 @@ def _contacts(run: RunData) -> list[str]:
 
 
 def _versions(run: RunData) -> dict[str, str]:
-    out: dict[str, set[str]] = {}
-    for data in run.experiments.values():
-        df = data.table
-        if df is None or "engine_version" not in df.columns:
-            continue
-        for engine, version in zip(df["engine"], df["engine_version"], strict=True):
-            if isinstance(version, str):
-                out.setdefault(str(engine), set()).add(version)
-    return {e: ", ".join(sorted(v)) for e, v in out.items()}
+    versions = _per_engine(run, "engine_version", lambda v: isinstance(v, str))
+    return {e: ", ".join(sorted(v)) for e, v in versions.items()}
