@@ -611,16 +611,18 @@ class KlamptAdapter(AdapterBase):
         sim = self._sim
         if sim.getStatus() == klampt.Simulator.STATUS_ERROR:
             return True
+        # Plain floats over Klamp't's lists: `step` calls this before every simulate. A NaN
+        # fails every `<=`, so it counts as diverged.
         if self._robot is not None:
-            q = np.array(sim.getActualConfig(0))
-            qd = np.array(sim.getActualVelocity(0))
-            if not (np.isfinite(q).all() and np.abs(qd).max(initial=0.0) <= _MAX_SPIN_RADS):
+            if not all(map(math.isfinite, sim.getActualConfig(0))):
+                return True
+            if not all(abs(x) <= _MAX_SPIN_RADS for x in sim.getActualVelocity(0)):
                 return True
         for name in self._objects:
             body = self._bodies[name]
             r9, t = body.getObjectTransform()
             w, v = body.getObjectVelocity()
-            if not (np.isfinite(r9).all() and np.isfinite(t).all()):
+            if not (all(map(math.isfinite, r9)) and all(map(math.isfinite, t))):
                 return True
             if not (math.hypot(*v) <= _MAX_SPEED_MS and math.hypot(*w) <= _MAX_SPIN_RADS):
                 return True

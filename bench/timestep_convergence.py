@@ -33,14 +33,19 @@ from suctionbench.adapters import ENGINES
 from suctionbench.harness.trials.timestep import default_timestep_s
 
 
+def _tag(steps_s: dict[str, float]) -> str:
+    """`dt_` and each engine with its step, e.g. ``dt_klampt250us_mujoco1000us``: the name of a
+    variant's YAML and of its run directory."""
+    return "dt_" + "_".join(f"{e}{steps_s[e] * 1e6:.0f}us" for e in sorted(steps_s))
+
+
 def experiment_file(name: str, steps_s: dict[str, float], out: Path) -> Path:
     """A copy of the shipped experiment whose engines step at `steps_s` (engine -> step)."""
 
     def step(doc: dict) -> None:
         doc.setdefault("timing", {})["timestep_s"] = dict(steps_s)
 
-    tag = "_".join(f"{engine}{steps_s[engine] * 1e6:.0f}us" for engine in sorted(steps_s))
-    return variant_file(name, f"dt_{tag}", step, out)
+    return variant_file(name, _tag(steps_s), step, out)
 
 
 def run(name: str, steps_s: dict[str, float], workers: int, out: Path):
@@ -48,7 +53,7 @@ def run(name: str, steps_s: dict[str, float], workers: int, out: Path):
     engines = list(steps_s)
     shown = ", ".join(f"{engine} {steps_s[engine] * 1e3:g} ms" for engine in engines)
     print(f"{name} at {shown}", file=sys.stderr, flush=True)
-    run_dir = out / ("dt_" + "_".join(f"{steps_s[e] * 1e6:.0f}us" for e in engines)) / name
+    run_dir = out / _tag(steps_s) / name
     return run_ci(experiment_file(name, steps_s, out), engines, workers, run_dir)
 
 

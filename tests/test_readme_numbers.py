@@ -118,7 +118,8 @@ def test_the_readme_example_is_the_shipped_experiment():
     assert yaml.safe_load(block) == yaml.safe_load(shipped.read_text(encoding="utf-8"))
 
 
-def test_the_timings_table_is_the_committed_measurements():
+def _timings_table():
+    """`bench/timings_table.py` (a script, not a package module)."""
     import importlib.util
 
     spec = importlib.util.spec_from_file_location(
@@ -126,6 +127,11 @@ def test_the_timings_table_is_the_committed_measurements():
     )
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
+    return module
+
+
+def test_the_timings_table_is_the_committed_measurements():
+    module = _timings_table()
     data = json.loads((REPO_DIR / "results" / "bench" / "timings.json").read_text("utf-8"))
     assert {"make reproduce"} <= {run["command"] for run in data["runs"]}
     marker = "<!-- generated from results/bench/timings.json"
@@ -136,13 +142,7 @@ def test_the_timings_table_is_the_committed_measurements():
 
 
 def test_a_time_log_gives_the_elapsed_and_cpu_seconds(tmp_path):
-    import importlib.util
-
-    spec = importlib.util.spec_from_file_location(
-        "timings_table", REPO_DIR / "bench" / "timings_table.py"
-    )
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
+    module = _timings_table()
     log = (
         "\tUser time (seconds): 6000.50\n\tSystem time (seconds): 297.50\n"
         "\tElapsed (wall clock) time (h:mm:ss or m:ss): 55:12.67\n"

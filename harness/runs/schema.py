@@ -21,6 +21,7 @@ from suctionbench.adapters import ENGINES
 from suctionbench.harness._text import an as _an
 from suctionbench.harness.runs.catalogue import published_claim_ids
 from suctionbench.harness.runs.yaml_input import ExperimentError, format_problem, read_document
+from suctionbench.harness.trials.timestep import default_timestep_s
 
 SCHEMA_VERSION = 1
 PROFILES = ("quick", "paper", "ci")
@@ -303,8 +304,8 @@ class HandSpecIn(_Strict):
     mechanics: dict[str, float | list[float]] = {}
 
 
-_Timestep = Annotated[float, Field(gt=0.0, le=0.01)]
 MAX_TIMESTEP_S = 0.01
+_Timestep = Annotated[float, Field(gt=0.0, le=MAX_TIMESTEP_S)]
 
 
 def _step_s(value: Any, what: str) -> float:
@@ -357,8 +358,6 @@ class Timing(_Strict):
 
     def timestep_for(self, engine: str) -> float:
         """The step `engine`'s trials run at [s]: the one given for it, or its default."""
-        from suctionbench.harness.trials.timestep import default_timestep_s
-
         given = self.timestep_s
         if isinstance(given, dict):
             given = given.get(engine)
