@@ -9,9 +9,9 @@ engines: [mujoco, pybullet, dart, klampt]
 object: {shape: cylinder, diameter_m: 0.06, length_m: 0.1, mass_kg: 0.1, buoyancy: neutral, material: acrylic}
 conditions: [drag, drag_suction]
 timing: {close_time_s: 1.0, hold_time_s: 0.5}
-# The refined profiles search the boundary from a 4 cm lattice and grow it past the range
+# The paper profile searches the boundary from a 4 cm lattice and grow it past the range
 # wherever the region touches its edge (harness.runs.sampling), so their range only seeds the
-# search. The ci profile samples a fixed 4 cm grid, wide enough that no region reaches its
+# search. The quick and ci profiles sample a fixed 4 cm grid, wide enough that no region reaches its
 # edge: x to 20 cm (the PVC tube's region reaches x = 14 cm near the palm, the stronger
 # pumps farther) and y to 12 cm (harness.scoring.truncation scores a cut region's claims
 # not_run).
@@ -37,12 +37,10 @@ claims:
   - pump_sweep.gain_at_10kg_with_strongest_pump
 tags: [paper, acquisition]
 profiles:
+  # The quick grid is the mass sweep's: its drag and 1x-pump regions are the mass sweep's trials.
   quick:
     sweep:
-      grid:
-        x_m: {start: 0.0, stop: 0.12, step: 0.02}
-        y_m: {start: 0.0, stop: 0.08, step: 0.02}
-        refine: {coarse_step_m: 0.04}
+      grid: {x_m: {start: 0.0, stop: 0.2, step: 0.04}, y_m: {start: 0.0, stop: 0.12, step: 0.04}, refine: null}
       mass_kg: [0.1, 1.0, 10.0]
       pump_scale: [1.0, 5.0]
   ci:

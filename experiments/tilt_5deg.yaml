@@ -11,9 +11,9 @@ conditions: [drag, drag_suction]
 timing: {close_time_s: 1.0, hold_time_s: 0.5}
 # Not mirrored: the hand is symmetric only under a half turn about y, which maps a +5 deg tilt
 # at -x onto a -5 deg tilt at +x, so the full x range is swept.
-# The refined profiles search the boundary from a 4 cm lattice and grow it past the range
+# The paper profile searches the boundary from a 4 cm lattice and grow it past the range
 # wherever the region touches its edge (harness.runs.sampling), so their range only seeds the
-# search. The ci profile samples a fixed 4 cm grid, wide enough that no region reaches its
+# search. The quick and ci profiles sample a fixed 4 cm grid, wide enough that no region reaches its
 # edge: x from -16 to 16 cm (the PVC tube's region reaches x = 14 cm near the palm) and y
 # to 12 cm (harness.scoring.truncation scores a cut region's claims not_run).
 sweep:
@@ -40,10 +40,7 @@ tags: [paper, acquisition]
 profiles:
   quick:
     sweep:
-      grid:
-        x_m: {start: -0.12, stop: 0.12, step: 0.02}
-        y_m: {start: 0.0, stop: 0.08, step: 0.02}
-        refine: {coarse_step_m: 0.04}
+      grid: {x_m: {start: -0.16, stop: 0.16, step: 0.04}, y_m: {start: 0.0, stop: 0.12, step: 0.04}, refine: null}
   ci:
     sweep:
       grid: {x_m: {start: -0.16, stop: 0.16, step: 0.04}, y_m: {start: 0.0, stop: 0.12, step: 0.04}, refine: null}

@@ -32,6 +32,7 @@ import pandas as pd
 from suctionbench.harness.paths import BASELINES_DIR
 from suctionbench.harness.scoring import sensitivity
 from suctionbench.harness.scoring.claims import PublishedResults, load_published
+from suctionbench.harness.scoring.experiment_inputs import run_fingerprints
 from suctionbench.harness.scoring.metrics import RESOLUTION_KEY, scalar_metrics
 from suctionbench.harness.scoring.rows import CheckReport, CheckRow, score_run
 from suctionbench.harness.scoring.run_data import RunData, load_run
@@ -47,6 +48,7 @@ __all__ = [
     "compare_baseline",
     "compare_rows",
     "compare_verdicts",
+    "compare_inputs",
     "apply_noise_allowance",
     "machine_description",
     "metric_row",
@@ -270,6 +272,7 @@ def write_baseline(
         "discriminating": discriminating,
         "flag_changes": changes,
         "expected_failures": failures,
+        "experiment_inputs": run_fingerprints(run),
         "metrics": metrics,
         "resolutions": resolutions,
     }
@@ -741,6 +744,32 @@ def compare_rows(
                         f"discriminated in the baseline, {what} now",
                     )
                 )
+    return out
+
+
+def compare_inputs(
+    baseline: Mapping[str, Any], report: CheckReport, source: str | Path = "baseline"
+) -> list[CheckRow]:
+    """``baseline.inputs.<experiment>`` rows: an experiment of the run sampled other inputs
+    than the one the baseline was accepted from (`harness.scoring.experiment_inputs`), so its
+    numbers are not comparable. Each fails and is required until the run is re-accepted; an
+    experiment the baseline has no fingerprint of is not compared."""
+    accepted = baseline.get("experiment_inputs") or {}
+    command = accept_command(report.run.path)
+    out = []
+    for name, now in sorted(run_fingerprints(report.run).items()):
+        then = accepted.get(name)
+        if then is None or then == now:
+            continue
+        out.append(
+            _baseline_row(
+                name, "*", "-", None, None, None, "fail", str(source),
+                f"the experiment's inputs (grid, masses, timing, hand, ...) differ from those "
+                f"the baseline was accepted from ({then} -> {now}): its numbers are not "
+                f"comparable; re-accept: `{command}`",
+                claim=f"baseline.inputs.{name}", expected="the accepted experiment",
+            )
+        )  # fmt: skip
     return out
 
 

@@ -54,6 +54,7 @@ from suctionbench.harness.scoring.baseline import (
     apply_noise_allowance,
     baseline_path,
     compare_baseline,
+    compare_inputs,
     compare_rows,
     compare_verdicts,
     load_baseline,
@@ -162,6 +163,7 @@ def check_run(
         )
         return report
     mismatches = version_mismatches(baseline, report)
+    report.rows += compare_inputs(baseline, report, path)
     report.rows += compare_verdicts(baseline, report, path, skip=mismatches)
     report.rows += compare_rows(baseline, report, published, path, skip=mismatches)
     report.rows += compare_baseline(baseline, report, path, strict=ci_only)

@@ -165,6 +165,7 @@ _STRUCTURAL_ROWS = (
     "baseline.flags.",
     "baseline.engine_version",
     "baseline.frequency.",
+    "baseline.inputs.",
 )
 _VERDICT_ROWS = ("baseline.verdict.", "baseline.control.")
 

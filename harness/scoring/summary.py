@@ -2,7 +2,8 @@
 
 ``reproduce`` answers one question: did any verdict change against the profile's accepted
 baseline? It exits 1 when one did (a claim × engine whose verdict differs, a baselined row
-gone, its flags changed, a discriminating claim that no longer discriminates) and 0 otherwise.
+gone, its flags changed, a discriminating claim that no longer discriminates, an experiment
+sampled from other inputs than the accepted one) and 0 otherwise.
 A verdict that changed within the baseline's noise allowance (no more rows than
 rounding alone gives, `harness.scoring.sensitivity`) does not fail it either; nor does a
 metric that drifted within a verdict that held: ``check`` reports the
@@ -22,9 +23,10 @@ VERDICT_ROW_KINDS = (
     "baseline.missing.",
     "baseline.flags.",
     "baseline.control.",
+    "baseline.inputs.",
 )
-"""The baseline rows that say a verdict changed (the metric rows ``baseline.<experiment>.``
-say a number drifted)."""
+"""The baseline rows that say a verdict changed or cannot be compared (the metric rows
+``baseline.<experiment>.`` say a number drifted)."""
 
 
 def changed_verdicts(report: CheckReport) -> list[CheckRow]:

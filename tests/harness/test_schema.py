@@ -111,7 +111,9 @@ def test_schema_command_prints_the_json_schema(capsys):
 def test_profiles_change_the_sweep_and_the_hash():
     quick = load_experiment(EXPERIMENTS_DIR / "pvc_tube_grid.yaml", "quick")
     paper = load_experiment(EXPERIMENTS_DIR / "pvc_tube_grid.yaml", "paper")
-    assert paper.sweep.grid.x_m.step == 0.005 and quick.sweep.grid.x_m.step == 0.02
+    assert paper.sweep.grid.x_m.step == 0.005 and quick.sweep.grid.x_m.step == 0.04
+    # The quick profile samples a fixed 4 cm grid; the paper profile searches the boundary.
+    assert quick.sweep.grid.refine is None and paper.sweep.grid.refine is not None
     assert quick.content_hash() != paper.content_hash()
     # The dense 5 mm grid the search refines to: x in [0, 0.14] mirrored (29 columns; the
     # search grows past it where a region reaches its edge), y in [0, 0.12] (25 rows), 3
