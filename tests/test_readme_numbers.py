@@ -14,7 +14,7 @@ ENGINES = {"MuJoCo": "mujoco", "PyBullet": "pybullet", "DART": "dart"}
 
 
 def _table_rows() -> dict[str, list[str]]:
-    start = README.index("<!-- generated from results/baselines/ci.json")
+    start = README.index("<!-- generated from results/baselines/quick.json and ci.json")
     rows = {}
     for line in README[start:].splitlines()[1:]:
         if not line.startswith("|"):
@@ -27,6 +27,14 @@ def _table_rows() -> dict[str, list[str]]:
     return rows
 
 
+def _held_and_discriminating(baseline, engine: str) -> int:
+    return sum(
+        1
+        for claim, per_engine in baseline["discriminating"].items()
+        if per_engine.get(engine) is True and (engine, claim) not in _unstable(baseline)
+    )
+
+
 def test_the_quick_start_is_two_commands():
     block = README.split("## Quick start", 1)[1].split("```", 2)[1]
     commands = [line.split("#")[0].strip() for line in block.strip().splitlines()]
@@ -34,18 +42,17 @@ def test_the_quick_start_is_two_commands():
 
 
 @pytest.mark.parametrize("engine", sorted(ENGINES.values()))
-def test_the_ci_table_is_the_ci_baselines(engine):
-    baseline = json.loads((BASELINES_DIR / "ci.json").read_text(encoding="utf-8"))
-    metrics = baseline["metrics"]["pvc_tube_grid"][engine]
+def test_the_result_table_is_the_quick_and_ci_baselines(engine):
+    quick, ci = (
+        json.loads((BASELINES_DIR / f"{profile}.json").read_text(encoding="utf-8"))
+        for profile in ("quick", "ci")
+    )
+    metrics = quick["metrics"]["pvc_tube_grid"][engine]
     suction, drag, held = _table_rows()[engine]
     assert suction == f"{metrics['suction_gain_pct']:.1f} %"
     assert drag == f"{metrics['drag_gain_pct']:.1f} %"
-    discriminating = sum(
-        1
-        for claim, per_engine in baseline["discriminating"].items()
-        if per_engine.get(engine) is True and (engine, claim) not in _unstable(baseline)
-    )
-    assert int(held) == discriminating
+    counts = [_held_and_discriminating(baseline, engine) for baseline in (quick, ci)]
+    assert held == f"{counts[0]} / {counts[1]}"
 
 
 def _unstable(baseline) -> set[tuple[str, str]]:
@@ -54,7 +61,8 @@ def _unstable(baseline) -> set[tuple[str, str]]:
 
 
 def test_the_paper_profile_gains_are_those_of_the_contact_study():
-    sentence = README.split("At the paper's 5 mm the suction gain reads", 1)[1].split(";", 1)[0]
+    text = " ".join(README.split())
+    sentence = text.split("At the paper's 5 mm the suction gain reads", 1)[1].split(";", 1)[0]
     study = (REPO_DIR / "docs" / "contact_compliance.md").read_text(encoding="utf-8")
     pairs = re.findall(r"([\d.]+) % in (MuJoCo|Klamp't|DART|PyBullet)", " ".join(sentence.split()))
     assert len(pairs) == 4
@@ -95,6 +103,18 @@ def test_the_baselines_readme_quotes_the_held_out_members_of_ci_json():
     assert f"fails {quoted} of the {held['rows_at_stake']:.0f} rows at stake" in text
     rate, allowance = held["rate"], held["allowance"]
     assert f"A mean of {rate:.2f} gives a whole run an allowance of {allowance} rows" in text
+
+
+def test_the_baselines_readme_quotes_the_held_out_members_of_quick_json():
+    text = " ".join((BASELINES_DIR / "README.md").read_text(encoding="utf-8").split())
+    text = text.split("### The quick baseline", 1)[1]
+    sensitivity = json.loads((BASELINES_DIR / "quick.json").read_text(encoding="utf-8"))
+    held = sensitivity["sensitivity"]["held_out"]
+    counts = [str(c) for c in held["counts"]]
+    quoted = ", ".join(counts[:-1]) + " and " + counts[-1]
+    assert f"fail {quoted} of the {held['rows_at_stake']:.0f} rows at stake" in text
+    assert f"mean of {held['rate']:.2f} gives a whole quick run an allowance of" in text
+    assert f"an allowance of {held['allowance']} rows" in text
 
 
 def _five_mm_gains(text: str, lead: str) -> list[tuple[str, str]]:

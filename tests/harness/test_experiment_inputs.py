@@ -68,6 +68,11 @@ def test_a_run_of_an_edited_experiment_fails_check_and_a_perturbed_one_does_not(
 PROFILE_BASELINES = sorted(p for p in BASELINES_DIR.glob("*.json") if p.stem in PROFILES)
 
 
+def test_the_quick_and_ci_profiles_have_baselines():
+    """`make reproduce` (quick) and CI (ci) each compare with one."""
+    assert {p.stem for p in PROFILE_BASELINES} >= {"quick", "ci"}
+
+
 @pytest.mark.parametrize("path", PROFILE_BASELINES, ids=lambda p: p.name)
 def test_each_committed_baseline_is_of_the_shipped_experiments(path):
     """A profile edited without re-accepting its baseline fails here, not after a CI run."""
