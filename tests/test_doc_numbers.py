@@ -39,3 +39,14 @@ def test_the_early_end_tables_are_the_committed_bench_results(result):
     summary = json.loads((BENCH_RESULTS / result).read_text(encoding="utf-8"))
     table = _table_after(f"<!-- generated from results/bench/{result}")
     assert table == _bench("early_end_identity").markdown_table(summary)
+
+
+def test_the_paper_profile_tables_are_the_committed_measurement():
+    doc = (REPO_DIR / "docs" / "paper_profile.md").read_text(encoding="utf-8")
+    marker = "<!-- generated from results/bench/paper_profile.json"
+    data = json.loads((BENCH_RESULTS / "paper_profile.json").read_text(encoding="utf-8"))
+    block = doc[doc.index(marker) :].split("\n", 1)[1]
+    rendered = _bench("paper_profile").render(data)
+    assert block.startswith(rendered + "\n"), "docs/paper_profile.md: rerun bench/paper_profile.py"
+    engines = {t["engine"] for t in data["trials"]}
+    assert {"mujoco", "pybullet", "dart"} <= engines  # the whole profile, every default engine
