@@ -43,7 +43,7 @@ def trial_counts(run_dir: Path) -> pd.DataFrame:
         table["experiment"] = path.parent.relative_to(run_dir).as_posix()
         frames.append(table)
     trials = pd.concat(frames, ignore_index=True)
-    order = sorted(trials["experiment"].unique(), key=lambda e: _run_order(run_dir, e))
+    order = sorted(trials["experiment"].unique(), key=_run_order)
     trials["order"] = trials["experiment"].map({e: i for i, e in enumerate(order)})
     first = trials.sort_values("order").drop_duplicates(["trial_key", "engine"])
     return (
@@ -53,7 +53,7 @@ def trial_counts(run_dir: Path) -> pd.DataFrame:
     )
 
 
-def _run_order(run_dir: Path, experiment: str) -> tuple[int, int]:
+def _run_order(experiment: str) -> tuple[int, int]:
     """Where `reproduce` runs an experiment: in the catalogue's order, each one's controls right
     after it; the experiment that ran first owns a shared trial."""
     from suctionbench.harness.runs.catalogue import PAPER_EXPERIMENTS

@@ -94,24 +94,28 @@ def test_the_drift_table_and_its_sentences_are_the_committed_history():
     assert f"suction gain falls {gain['3.17.0']:.1f} → {gain['4.0.1']:.1f} %" in drift
 
 
-def test_the_baselines_readme_quotes_the_held_out_members_of_ci_json():
-    text = " ".join((BASELINES_DIR / "README.md").read_text(encoding="utf-8").split())
-    held = json.loads((BASELINES_DIR / "ci.json").read_text(encoding="utf-8"))["sensitivity"]
-    held = held["held_out"]
+BASELINES_README = " ".join((BASELINES_DIR / "README.md").read_text(encoding="utf-8").split())
+
+
+def _held_out(profile: str) -> tuple[dict, str]:
+    """The held-out measurement of a committed baseline, and its counts as prose quotes them."""
+    baseline = json.loads((BASELINES_DIR / f"{profile}.json").read_text(encoding="utf-8"))
+    held = baseline["sensitivity"]["held_out"]
     counts = [str(c) for c in held["counts"]]
-    quoted = ", ".join(counts[:-1]) + " and " + counts[-1]
+    return held, ", ".join(counts[:-1]) + " and " + counts[-1]
+
+
+def test_the_baselines_readme_quotes_the_held_out_members_of_ci_json():
+    held, quoted = _held_out("ci")
+    text = BASELINES_README
     assert f"fails {quoted} of the {held['rows_at_stake']:.0f} rows at stake" in text
     rate, allowance = held["rate"], held["allowance"]
     assert f"A mean of {rate:.2f} gives a whole run an allowance of {allowance} rows" in text
 
 
 def test_the_baselines_readme_quotes_the_held_out_members_of_quick_json():
-    text = " ".join((BASELINES_DIR / "README.md").read_text(encoding="utf-8").split())
-    text = text.split("### The quick baseline", 1)[1]
-    sensitivity = json.loads((BASELINES_DIR / "quick.json").read_text(encoding="utf-8"))
-    held = sensitivity["sensitivity"]["held_out"]
-    counts = [str(c) for c in held["counts"]]
-    quoted = ", ".join(counts[:-1]) + " and " + counts[-1]
+    held, quoted = _held_out("quick")
+    text = BASELINES_README.split("### The quick baseline", 1)[1]
     assert f"fail {quoted} of the {held['rows_at_stake']:.0f} rows at stake" in text
     assert f"mean of {held['rate']:.2f} gives a whole quick run an allowance of" in text
     assert f"an allowance of {held['allowance']} rows" in text
