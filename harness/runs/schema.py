@@ -9,13 +9,22 @@ profile (a partial experiment deep-merged over the base) and validates; every pr
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import json
 import math
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    ValidationError,
+    ValidationInfo,
+    field_validator,
+    model_validator,
+)
 
 from suctionbench.adapters import ENGINES
 from suctionbench.harness._text import an as _an
@@ -302,6 +311,65 @@ class HandSpecIn(_Strict):
 
     args: dict[str, str | float | int] = {}
     mechanics: dict[str, float | list[float]] = {}
+
+    @field_validator("args")
+    @classmethod
+    def _known_xacro_args(cls, args):
+        """Only the xacro's own arguments, numbers where its default is a number."""
+        from suctionbench.harness.model.hand_model import xacro_defaults
+
+        defaults = xacro_defaults()
+        for name, value in args.items():
+            if name not in defaults:
+                raise ValueError(
+                    f"unknown hand argument {name!r}; valid: {', '.join(sorted(defaults))}"
+                )
+            if _is_number(defaults[name]) and not (
+                isinstance(value, int | float)
+                and not isinstance(value, bool)
+                and math.isfinite(value)
+            ):
+                raise ValueError(f"hand argument {name!r} must be a finite number, got {value!r}")
+        return args
+
+    @field_validator("mechanics")
+    @classmethod
+    def _known_mechanics(cls, mechanics, info: ValidationInfo):
+        """Only fields of `hand_description/mechanics.yaml`, one number per finger joint for
+        the per-joint lists, finite."""
+        from suctionbench.harness.model.hand import HandMechanics
+        from suctionbench.harness.model.hand_model import xacro_defaults
+
+        defaults = HandMechanics.load()
+        args = info.data.get("args") or {}
+        n_joints = int(float(args.get("joints_per_finger", xacro_defaults()["joints_per_finger"])))
+        for name, value in mechanics.items():
+            if not hasattr(defaults, name):
+                known = ", ".join(sorted(f.name for f in dataclasses.fields(HandMechanics)))
+                raise ValueError(f"unknown hand mechanics field {name!r}; valid: {known}")
+            default = getattr(defaults, name)
+            if isinstance(default, tuple):
+                if not isinstance(value, list) or len(value) != n_joints:
+                    raise ValueError(
+                        f"hand mechanics {name!r} takes a list of {n_joints} numbers "
+                        f"(one per joint, proximal first), got {value!r}"
+                    )
+                values = value
+            elif isinstance(value, list):
+                raise ValueError(f"hand mechanics {name!r} takes one number, got {value!r}")
+            else:
+                values = [value]
+            if not all(math.isfinite(v) for v in values):
+                raise ValueError(f"hand mechanics {name!r} must be finite, got {value!r}")
+        return mechanics
+
+
+def _is_number(text: str) -> bool:
+    try:
+        float(text)
+    except ValueError:
+        return False
+    return True
 
 
 MAX_TIMESTEP_S = 0.01

@@ -68,6 +68,22 @@ BAD = {
         GOOD.replace("  rays: {", "  tilt_deg: [0.0, 5.0]\n  rays: {", 1),
         "sweep.grid.mirror_x: a tilt of 5 deg at -x is a tilt of -5 deg at +x",
     ),
+    "unknown_hand_argument": (
+        GOOD.replace("timing:", "hand: {args: {finger_width_m: 0.02}}\ntiming:", 1),
+        "hand.args: unknown hand argument 'finger_width_m'; valid: finger_length_m,",
+    ),
+    "hand_argument_not_a_number": (
+        GOOD.replace("timing:", "hand: {args: {pad_width_m: wide}}\ntiming:", 1),
+        "hand.args: hand argument 'pad_width_m' must be a finite number, got 'wide'",
+    ),
+    "unknown_mechanics_field": (
+        GOOD.replace("timing:", "hand: {mechanics: {preload_n: 0.01}}\ntiming:", 1),
+        "hand.mechanics: unknown hand mechanics field 'preload_n'; valid: closing_time_s,",
+    ),
+    "mechanics_list_of_the_wrong_length": (
+        GOOD.replace("timing:", "hand: {mechanics: {preload_nm: [0.01, 0.02]}}\ntiming:", 1),
+        "hand.mechanics: hand mechanics 'preload_nm' takes a list of 3 numbers",
+    ),
     "field_with_no_effect": (
         GOOD.replace("hold_time_s: 0.5}", "hold_time_s: 0.5, ramp_rate_ns: 3.0}"),
         "timing.ramp_rate_ns: has no effect on an experiment of kind acquisition",
