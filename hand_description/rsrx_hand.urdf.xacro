@@ -27,6 +27,14 @@
   <xacro:arg name="orifice_offset_m" default="0.008"/>
   <xacro:arg name="phalanx_density_kgm3" default="1150.0"/>
   <xacro:arg name="finger_stagger_m" default="0.020"/>
+  <!-- The orifice's rubber skin (Fig. 3c): with skin=true each distal phalanx carries its
+       inner face as a separate pad link on a prismatic joint `<finger>_skin` along the pad
+       normal, the harness's spring-damper (hand_description/mechanics.yaml, `skin`,
+       harness.model.skin). The outer envelope and the orifice's rest pose are those of the
+       hand without it: the phalanx's box loses the skin's thickness on that face. -->
+  <xacro:arg name="skin" default="false"/>
+  <xacro:arg name="skin_thickness_m" default="0.002"/>
+  <xacro:arg name="skin_density_kgm3" default="1100.0"/>
 
   <xacro:property name="n_joints" value="${int($(arg joints_per_finger))}"/>
   <xacro:property name="finger_length" value="$(arg finger_length_m)"/>
@@ -35,14 +43,16 @@
   <xacro:property name="half_span" value="${0.5 * $(arg palm_span_m)}"/>
   <xacro:property name="density" value="$(arg phalanx_density_kgm3)"/>
   <xacro:property name="stagger" value="$(arg finger_stagger_m)"/>
+  <xacro:property name="skin" value="${'$(arg skin)'.lower() in ('true', '1')}"/>
+  <xacro:property name="skin_t" value="${float($(arg skin_thickness_m)) if skin else 0.0}"/>
   <!-- Three phalanges split the finger 46 % / 29 % / 25 % (proximal to distal), as drawn in
        Fig. 2(f) and Fig. 3(a); any other joint count splits it evenly. -->
   <xacro:property name="lengths"
       value="${[0.4583 * finger_length, 0.2917 * finger_length, 0.25 * finger_length] if n_joints == 3 else [finger_length / n_joints] * n_joints}"/>
 
-  <xacro:macro name="box_inertial" params="mass sx sy sz oy">
+  <xacro:macro name="box_inertial" params="mass sx sy sz oy ox:=0">
     <inertial>
-      <origin xyz="0 ${oy} 0" rpy="0 0 0"/>
+      <origin xyz="${ox} ${oy} 0" rpy="0 0 0"/>
       <mass value="${mass}"/>
       <inertia ixx="${mass / 12.0 * (sy * sy + sz * sz)}" ixy="0" ixz="0"
                iyy="${mass / 12.0 * (sx * sx + sz * sz)}" iyz="0"
@@ -83,16 +93,33 @@
              effort="10.0" velocity="20.0"/>
     </joint>
     <link name="${finger}_p${index}">
-      <xacro:box_inertial mass="${mass}" sx="${thickness}" sy="${length}" sz="${width}"
-                          oy="${0.5 * length}"/>
-      <visual>
-        <origin xyz="0 ${0.5 * length} 0" rpy="0 0 0"/>
-        <geometry><box size="${thickness} ${length} ${width}"/></geometry>
-      </visual>
-      <collision>
-        <origin xyz="0 ${0.5 * length} 0" rpy="0 0 0"/>
-        <geometry><box size="${thickness} ${length} ${width}"/></geometry>
-      </collision>
+      <xacro:if value="${skin and index == n_joints}">
+        <!-- With the skin, the distal phalanx's box stops the skin's thickness short of its
+             inner face (the face at x = sign thickness / 2) and the pad fills that layer. -->
+        <xacro:property name="core" value="${thickness - skin_t}"/>
+        <xacro:box_inertial mass="${density * core * length * width}" sx="${core}" sy="${length}"
+                            sz="${width}" oy="${0.5 * length}" ox="${-sign * 0.5 * skin_t}"/>
+        <visual>
+          <origin xyz="${-sign * 0.5 * skin_t} ${0.5 * length} 0" rpy="0 0 0"/>
+          <geometry><box size="${core} ${length} ${width}"/></geometry>
+        </visual>
+        <collision>
+          <origin xyz="${-sign * 0.5 * skin_t} ${0.5 * length} 0" rpy="0 0 0"/>
+          <geometry><box size="${core} ${length} ${width}"/></geometry>
+        </collision>
+      </xacro:if>
+      <xacro:unless value="${skin and index == n_joints}">
+        <xacro:box_inertial mass="${mass}" sx="${thickness}" sy="${length}" sz="${width}"
+                            oy="${0.5 * length}"/>
+        <visual>
+          <origin xyz="0 ${0.5 * length} 0" rpy="0 0 0"/>
+          <geometry><box size="${thickness} ${length} ${width}"/></geometry>
+        </visual>
+        <collision>
+          <origin xyz="0 ${0.5 * length} 0" rpy="0 0 0"/>
+          <geometry><box size="${thickness} ${length} ${width}"/></geometry>
+        </collision>
+      </xacro:unless>
     </link>
     <xacro:if value="${index &lt; n_joints}">
       <xacro:phalanx finger="${finger}" sign="${sign}" index="${index + 1}"
@@ -101,10 +128,33 @@
     <xacro:if value="${index == n_joints}">
       <!-- The suction orifice (Fig. 3c): at the proximal end of the distal pad, on the face
            towards the opposing fingers, z along the pad's outward normal. -->
+      <xacro:if value="${skin}">
+        <!-- The skin: q > 0 moves the pad outwards (the skin stretched), q < 0 into the
+             phalanx (compressed); the stops are one thickness either way. -->
+        <joint name="${finger}_skin" type="prismatic">
+          <origin xyz="${sign * 0.5 * (thickness - skin_t)} 0 0" rpy="0 0 0"/>
+          <parent link="${finger}_p${index}"/>
+          <child link="${finger}_pad"/>
+          <axis xyz="${sign} 0 0"/>
+          <limit lower="${-skin_t}" upper="${skin_t}" effort="100.0" velocity="10.0"/>
+        </joint>
+        <link name="${finger}_pad">
+          <xacro:box_inertial mass="${float($(arg skin_density_kgm3)) * skin_t * length * width}"
+                              sx="${skin_t}" sy="${length}" sz="${width}" oy="${0.5 * length}"/>
+          <visual>
+            <origin xyz="0 ${0.5 * length} 0" rpy="0 0 0"/>
+            <geometry><box size="${skin_t} ${length} ${width}"/></geometry>
+          </visual>
+          <collision>
+            <origin xyz="0 ${0.5 * length} 0" rpy="0 0 0"/>
+            <geometry><box size="${skin_t} ${length} ${width}"/></geometry>
+          </collision>
+        </link>
+      </xacro:if>
       <joint name="${finger}_orifice_joint" type="fixed">
-        <origin xyz="${sign * 0.5 * thickness} $(arg orifice_offset_m) 0"
+        <origin xyz="${sign * 0.5 * (thickness if not skin else skin_t)} $(arg orifice_offset_m) 0"
                 rpy="0 ${sign * pi / 2} 0"/>
-        <parent link="${finger}_p${index}"/>
+        <parent link="${finger + ('_pad' if skin else '_p' + str(index))}"/>
         <child link="${finger}_orifice"/>
       </joint>
       <link name="${finger}_orifice">

@@ -68,8 +68,10 @@ def compile_urdf(args: dict[str, str | float | int] | None = None) -> Path:
 def _describe(urdf_path: str) -> HandSpec:
     root = ET.parse(urdf_path).getroot()
     links = tuple(el.get("name") for el in root.findall("link"))
-    revolute = [el for el in root.findall("joint") if el.get("type") == "revolute"]
-    joints = tuple(el.get("name") for el in revolute)
+    # The finger joints (revolute) and, with the skin, each pad's prismatic joint, in URDF order.
+    movable = [el for el in root.findall("joint") if el.get("type") in ("revolute", "prismatic")]
+    joints = tuple(el.get("name") for el in movable)
+    skin = tuple(el.get("name") for el in movable if el.get("type") == "prismatic")
     frames = tuple(f"{finger}_orifice" for finger in FINGERS)
     parents = {
         el.find("child").get("link"): el.find("parent").get("link") for el in root.findall("joint")
@@ -81,8 +83,9 @@ def _describe(urdf_path: str) -> HandSpec:
         link_names=links,
         frame_names=frames,
         distal_link_names=distal,
-        joint_lower_rad=tuple(float(el.find("limit").get("lower")) for el in revolute),
-        joint_upper_rad=tuple(float(el.find("limit").get("upper")) for el in revolute),
+        joint_lower_rad=tuple(float(el.find("limit").get("lower")) for el in movable),
+        joint_upper_rad=tuple(float(el.find("limit").get("upper")) for el in movable),
+        skin_joint_names=skin,
     )
 
 

@@ -81,6 +81,17 @@ class HandSpec:
     distal_link_names: tuple[str, ...]
     joint_lower_rad: tuple[float, ...] = ()
     joint_upper_rad: tuple[float, ...] = ()
+    skin_joint_names: tuple[str, ...] = ()
+    """The pads' prismatic skin joints (m), a subset of `joint_names`; empty without the skin.
+    Their limits in `joint_lower_rad` / `joint_upper_rad` are in metres."""
+
+    def open_pose(self) -> np.ndarray:
+        """The hand at rest, open: every finger joint on its lower stop, every skin relaxed."""
+        skin = set(self.skin_joint_names)
+        return np.array(
+            [0.0 if name in skin else lower
+             for name, lower in zip(self.joint_names, self.joint_lower_rad, strict=True)]
+        )
 
 
 @dataclass(frozen=True)
