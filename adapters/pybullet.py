@@ -8,7 +8,8 @@ Quirks corrected, one line each (ENGINE_NOTES, checked on pybullet 3.2.7):
     * cylinders: `URDF_USE_IMPLICIT_CYLINDER`, else they become hulls with a 1 mm margin;
     * fixed links: kept (no `URDF_MERGE_FIXED_LINKS`), so each `<finger>_orifice` is a link;
     * link order: `URDF_MAINTAIN_LINK_ORDER`, so link indices follow the file;
-    * default motors: every revolute joint has a velocity motor (target 0): forces set to 0;
+    * default motors: every revolute and prismatic joint has a velocity motor (target 0):
+      forces set to 0;
     * damping: Bullet's default linear/angular damping (0.04, ~7.5 %/s) set to 0 on every link;
     * URDF joint damping: set to 0 (`jointDamping`); damping lives in the harness law;
     * joint speed clamp: Bullet clamps joint speeds at 100 rad/s; raised to
@@ -239,13 +240,13 @@ class PybulletAdapter(AdapterBase):
         base_name = pb.getBodyInfo(h, physicsClientId=cid)[0].decode()
         link_index = {base_name: -1}
         joint_index = {}
-        revolute = []
+        movable = []
         for j in range(pb.getNumJoints(h, physicsClientId=cid)):
             info = pb.getJointInfo(h, j, physicsClientId=cid)
             link_index[info[12].decode()] = j
             joint_index[info[1].decode()] = j
-            if info[2] == pb.JOINT_REVOLUTE:
-                revolute.append(j)
+            if info[2] in (pb.JOINT_REVOLUTE, pb.JOINT_PRISMATIC):  # fingers, skins
+                movable.append(j)
         missing = [n for n in hand.joint_names if n not in joint_index]
         missing += [n for n in hand.link_names if n not in link_index]
         if missing:
@@ -258,9 +259,9 @@ class PybulletAdapter(AdapterBase):
         # Default velocity motors (target speed 0) would brake every joint: zero their force.
         pb.setJointMotorControlArray(
             h,
-            revolute,
+            movable,
             pb.VELOCITY_CONTROL,
-            forces=[0.0] * len(revolute),
+            forces=[0.0] * len(movable),
             physicsClientId=cid,
         )
         for link in [-1, *range(pb.getNumJoints(h, physicsClientId=cid))]:

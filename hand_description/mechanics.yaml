@@ -61,3 +61,26 @@ springs:
   stiffness_drop_source: "Sec. II-A: 'As each joint curls, the effective moment arm of the extension spring diminishes, reducing overall stiffness'; the 50 % drop over the joint range is ASSUMED"
   damping_nms_per_rad: [3.0e-4, 2.0e-4, 1.0e-4]
   damping_source: "ASSUMED: flexure damping of the joints, applied by the harness (explicit, c*dt/I < 0.2); the water on the fingers is the finger_hydrodynamics switch (harness.model.finger_water), off as in the paper's simulation"
+
+skin:
+  # The orifice's rubber skin (Sec. II-B, Fig. 3c: "surrounded by a soft rubber skin", which
+  # "helps the edge of the orifice to comply with various surfaces and provides some damping,
+  # which reduces bouncing"). Active with the xacro argument skin=true: each distal pad rides
+  # on a prismatic joint along its normal, and harness.model.skin applies this spring-damper.
+  stiffness_n_per_m: 7900.0
+  stiffness_source: >-
+    ASSUMED, from mechanics: a soft silicone skin, Young's modulus E = 0.3 MPa (soft silicones
+    run 0.05-1 MPa), thickness t = 2 mm (the xacro's skin_thickness_m), on the 48 mm PVC tube
+    of Sec. IV-A (R = 24 mm) across the pad's width L = 16 mm. A thin layer pressed by a
+    cylinder is a Winkler foundation (pressure E d(x) / t, d(x) = d - x^2 / 2R over
+    |x| < sqrt(2 R d)), so F = (E / t) L (4/3) d sqrt(2 R d) = 7.01e5 N/m^1.5 x d^1.5; at the
+    1 N press of a grasp d = 0.127 mm, the secant stiffness F / d = 7.9e3 N/m (tangent 1.18e4).
+    The spring is linear at that value; E over 0.1-1 MPa gives 3.8e3-1.76e4 N/m
+    (stiffness ~ E^(2/3)), which is why it is a sweep axis (hand.mechanics.skin_stiffness_n_per_m).
+  damping_ratio: 0.1
+  damping_source: >-
+    ASSUMED, from the material: a soft silicone's loss factor tan(delta) is about 0.1-0.3 at
+    10^2-10^3 Hz; a Kelvin-Voigt skin with loss factor eta damps the pad's mode at
+    zeta = eta / 2, taken 0.1 (eta = 0.2): the "some damping" of Sec. II-B. It sets how fast
+    a pad settles, never where (the resting deflection is F / k), and with it the explicit
+    skin holds at 0.5 ms (harness.model.skin).

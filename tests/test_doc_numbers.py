@@ -50,3 +50,18 @@ def test_the_paper_profile_tables_are_the_committed_measurement():
     assert block.startswith(rendered + "\n"), "docs/paper_profile.md: rerun bench/paper_profile.py"
     engines = {t["engine"] for t in data["trials"]}
     assert {"mujoco", "pybullet", "dart"} <= engines  # the whole profile, every default engine
+
+
+def test_the_skin_tables_are_the_committed_measurement():
+    doc = (REPO_DIR / "docs" / "skin.md").read_text(encoding="utf-8")
+    marker = "<!-- generated from results/bench/skin_mechanism.json"
+    rows = json.loads((BENCH_RESULTS / "skin_mechanism.json").read_text(encoding="utf-8"))["rows"]
+    block = doc[doc.index(marker) :].split("\n", 1)[1]
+    assert block.startswith(_bench("skin_mechanism").render(rows) + "\n")
+    press = {
+        (r["engine"], r["mechanism"], r["damping_ratio"]): r for r in rows if r["case"] == "press"
+    }
+    for engine in ("mujoco", "pybullet", "dart", "klampt"):  # the shipped mechanism is exact
+        assert abs(press[(engine, "harness", 0.1)]["ratio"] - 1.0) < 1e-3
+    assert press[("dart", "native", 1.0)]["ratio"] > 3.0  # the prose's "3.2-4.5 times"
+    assert abs(press[("pybullet", "native", 1.0)]["ratio"] - 0.79) < 0.01  # "only 79 % of F / k"

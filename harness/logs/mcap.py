@@ -160,7 +160,7 @@ def scene_update(key: str, scene_info: dict[str, Any]) -> SceneUpdate:
     entities = []
     for link, prims in scene_info.get("links", {}).items():
         if prims:
-            color = _PAD_COLOR if link.endswith("_p3") else _HAND_COLOR
+            color = _PAD_COLOR if link.endswith(("_p3", "_pad")) else _HAND_COLOR
             entities.append(_entity(f"{key}/{link}", f"{key}/{link}", prims, color))
     for body, prims in scene_info.get("bodies", {}).items():
         if prims:

@@ -48,12 +48,14 @@ class HandMechanics:
     stiffness_nm_per_rad: tuple[float, ...]
     stiffness_drop_at_full_curl: float
     damping_nms_per_rad: tuple[float, ...]
+    skin_stiffness_n_per_m: float
+    skin_damping_ratio: float
 
     @classmethod
     def load(cls, path: Path = MECHANICS_PATH, **overrides) -> HandMechanics:
         """Read the mechanics file; keyword overrides replace single fields (e.g. preload)."""
         data = yaml.safe_load(Path(path).read_text())
-        t, s = data["tendon"], data["springs"]
+        t, s, skin = data["tendon"], data["springs"], data["skin"]
         fields = dict(
             moment_arms_m=tuple(t["moment_arms_m"]),
             closing_time_s=t["closing_time_s"],
@@ -66,6 +68,8 @@ class HandMechanics:
             stiffness_nm_per_rad=tuple(s["stiffness_nm_per_rad"]),
             stiffness_drop_at_full_curl=s["stiffness_drop_at_full_curl"],
             damping_nms_per_rad=tuple(s["damping_nms_per_rad"]),
+            skin_stiffness_n_per_m=skin["stiffness_n_per_m"],
+            skin_damping_ratio=skin["damping_ratio"],
         )
         fields.update(overrides)
         return cls(**{k: tuple(v) if isinstance(v, list) else v for k, v in fields.items()})

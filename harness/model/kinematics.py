@@ -55,9 +55,11 @@ class ReferenceKinematics:
     ) -> float:
         """Quasi-static normal force (N) at a pad frame for given joint torques.
 
-        Solves J_n^T f = tau in the least-squares sense over the finger's joints, where J_n is
-        the row of the frame's world-aligned linear Jacobian along the pad normal (frame z):
-        f = J_n tau / (J_n J_n^T). Positive f pushes along the normal, into an object.
+        Solves J_n^T f = tau in the least-squares sense over the joints given torques (the
+        finger's), where J_n is the row of the frame's world-aligned linear Jacobian along the
+        pad normal (frame z) restricted to them: f = J_n tau / (J_n J_n^T). A joint given no
+        torque (a skin's prismatic joint, `harness.model.skin`) is taken as locked: the pad
+        transmits the force. Positive f pushes along the normal, into an object.
         """
         q = self.q_from_names(q_by_name)
         fid = self.frame_id(frame)
@@ -66,7 +68,7 @@ class ReferenceKinematics:
         jac = pin.getFrameJacobian(self.model, self.data, fid, pin.LOCAL_WORLD_ALIGNED)[:3]
         normal = self.data.oMf[fid].rotation[:, 2]
         j_n = normal @ jac
-        tau = np.zeros(self.model.nv)
-        for name, value in joint_torques_by_name.items():
-            tau[self.model.joints[self.model.getJointId(name)].idx_v] = value
+        dofs = [self.model.joints[self.model.getJointId(n)].idx_v for n in joint_torques_by_name]
+        j_n = j_n[dofs]
+        tau = np.array(list(joint_torques_by_name.values()), dtype=float)
         return float(j_n @ tau / (j_n @ j_n))

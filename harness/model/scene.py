@@ -89,8 +89,10 @@ class HandSpec:
         """The hand at rest, open: every finger joint on its lower stop, every skin relaxed."""
         skin = set(self.skin_joint_names)
         return np.array(
-            [0.0 if name in skin else lower
-             for name, lower in zip(self.joint_names, self.joint_lower_rad, strict=True)]
+            [
+                0.0 if name in skin else lower
+                for name, lower in zip(self.joint_names, self.joint_lower_rad, strict=True)
+            ]
         )
 
 

@@ -107,6 +107,78 @@ def _axis(values, default):
     return list(values) if values else [default]
 
 
+def _skin_hand(exp: Experiment):
+    """The compiled hand and mechanics of an experiment with the skin (None without it)."""
+    if not exp.hand.skin:
+        return None
+    from suctionbench.harness.model.hand import HandMechanics
+    from suctionbench.harness.model.hand_model import hand_spec
+
+    args = {k: str(v) for k, v in exp.hand.args.items()} | {"skin": "true"}
+    mechanics = HandMechanics.load(**exp.hand.mechanics)
+    return hand_spec(args), mechanics
+
+
+def trial_timestep_s(exp: Experiment, engine: str) -> float:
+    """The step an acquisition trial of `engine` runs at [s]: the experiment's, else the
+    engine's converged default, shortened to what the skin holds in that engine
+    (`harness.model.skin.skin_timestep_s`) when the hand has it."""
+    given = exp.timing.timestep_s
+    if isinstance(given, dict):
+        given = given.get(engine)
+    if given is not None:
+        return float(given)
+    step = exp.timing.timestep_for(engine)
+    skin = _skin_hand(exp)
+    if skin is None:
+        return step
+    from suctionbench.harness.model.skin import skin_timestep_s
+
+    return min(step, skin_timestep_s(*skin))
+
+
+def skin_problems(exp: Experiment) -> list[tuple[str, str]]:
+    """(field, message) for what the skin cannot run with: an engine's own soft contact in
+    series with it, or a stated step it does not hold at."""
+    skin = _skin_hand(exp)
+    if skin is None:
+        return []
+    problems = []
+    if exp.contact != "matched":
+        problems.append(
+            (
+                "contact",
+                "the skin needs the engines' stiff contacts under it (contact: matched), so "
+                "that the compliance a grasp feels is the skin's",
+            )
+        )
+    if exp.timing.timestep_s is None:
+        return problems
+    from suctionbench.harness.model.skin import pad_masses_kg, stable_timestep_s
+
+    hand, mechanics = skin
+    for engine in exp.engines:
+        given = exp.timing.timestep_s
+        if isinstance(given, dict):
+            given = given.get(engine)
+        if given is None:
+            continue
+        limit = stable_timestep_s(
+            mechanics.skin_stiffness_n_per_m,
+            mechanics.skin_damping_ratio,
+            min(pad_masses_kg(hand)),
+        )
+        if given >= limit:
+            problems.append(
+                (
+                    "timing.timestep_s",
+                    f"the skin ({mechanics.skin_stiffness_n_per_m:g} N/m) holds only at steps "
+                    f"below {limit:.3g} s (harness.model.skin); {engine} is given {given:g}",
+                )
+            )
+    return problems
+
+
 def acquisition_slices(exp: Experiment, engines: list[str]) -> list:
     """One template record per slice of an acquisition sweep (engine x condition x mass x
     pump scale x tilt, in that order), at ``x_m = y_m = 0`` and seed 0; a sweep point is
@@ -121,6 +193,8 @@ def acquisition_slices(exp: Experiment, engines: list[str]) -> list:
     tilts = _axis(exp.sweep.tilt_deg, 0.0)
     suction = _suction_fields(exp)
     hand_args = dict(exp.hand.args)
+    if exp.hand.skin:  # absent when off, so that a hand without it keeps its trial keys
+        hand_args["skin"] = "true"
     hand_args.setdefault("pad_width_m", exp.orifice.pad_width_m)
     hand_args.setdefault("orifice_diameter_m", round(suction["orifice_diameter_m"], 9))
     hand_args_items = tuple(sorted((k, str(v)) for k, v in hand_args.items()))
@@ -149,7 +223,7 @@ def acquisition_slices(exp: Experiment, engines: list[str]) -> list:
                     finger_hydrodynamics=exp.finger_hydrodynamics,
                     friction_state=exp.friction_state,
                     friction_under_suction=exp.friction_under_suction,
-                    timestep_s=exp.timing.timestep_for(engine),
+                    timestep_s=trial_timestep_s(exp, engine),
                     close_time_s=exp.timing.close_time_s,
                     hold_time_s=exp.timing.hold_time_s,
                     end_when_settled=exp.timing.end_when_settled,

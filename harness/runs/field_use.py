@@ -26,6 +26,7 @@ FIELD_USE: dict[str, frozenset[str]] = {
     "acquisition": frozenset(
         {
             "engines",
+            "hand.skin",
             "hand.args",
             "hand.mechanics",
             "object.shape",

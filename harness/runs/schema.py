@@ -309,8 +309,31 @@ class OrificeSpec(_Strict):
 class HandSpecIn(_Strict):
     """The hand: xacro arguments and overrides of `hand_description/mechanics.yaml`."""
 
+    skin: bool = Field(
+        default=False,
+        description="the orifice's rubber skin: each distal pad on a spring-damper along its "
+        "normal (hand_description/mechanics.yaml `skin`, harness.model.skin); its stiffness "
+        "is hand.mechanics.skin_stiffness_n_per_m",
+    )
     args: dict[str, str | float | int] = {}
     mechanics: dict[str, float | list[float]] = {}
+
+    @model_validator(mode="after")
+    def _skin_fields_need_the_skin(self):
+        """The skin's own arguments and mechanics reach a trial only with the skin on."""
+        if self.skin:
+            for name in ("skin_stiffness_n_per_m", "skin_damping_ratio"):
+                value = self.mechanics.get(name)
+                if value is not None and not (
+                    value > 0 or (name == "skin_damping_ratio" and value == 0)
+                ):
+                    raise ValueError(f"mechanics.{name} must be > 0, got {value!r}")
+            return self
+        for path, names in (("args", self.args), ("mechanics", self.mechanics)):
+            for name in names:
+                if name.startswith("skin_"):
+                    raise ValueError(f"{path}.{name} has no effect without skin: true")
+        return self
 
     @field_validator("args")
     @classmethod
@@ -320,6 +343,8 @@ class HandSpecIn(_Strict):
 
         defaults = xacro_defaults()
         for name, value in args.items():
+            if name == "skin":
+                raise ValueError("the skin is hand.skin (true or false), not a hand argument")
             if name not in defaults:
                 raise ValueError(
                     f"unknown hand argument {name!r}; valid: {', '.join(sorted(defaults))}"
@@ -623,8 +648,19 @@ class Experiment(_Strict):
         # So does the default pinch `rig` (the fixture).
         if data.get("rig") == "fixture":
             del data["rig"]
+        drop_default_skin(data)
         text = json.dumps(data, sort_keys=True)
         return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def drop_default_skin(data: dict[str, Any]) -> dict[str, Any]:
+    """An experiment's dump without `hand.skin` when it is off: a hand without the skin keeps
+    the hash and the inputs fingerprint it had before the option existed (its stored trials
+    resume, its baselines compare)."""
+    hand = data.get("hand")
+    if isinstance(hand, dict) and hand.get("skin") is False:
+        hand.pop("skin")
+    return data
 
 
 def json_schema() -> dict[str, Any]:
@@ -697,10 +733,11 @@ def validate_file(path: str | Path) -> list[str]:
 def _semantic(path: Path, exp: Experiment, lines: dict[tuple, int], profile: str | None):
     """Problems a valid document can still have: fields that would reach no trial of its kind,
     and a mirrored grid where the hand's symmetry does not hold (`harness.runs.field_use`)."""
+    from suctionbench.harness.runs.experiments import skin_problems
     from suctionbench.harness.runs.field_use import mirror_problems, unused_fields
 
     problems = []
-    for field, message in unused_fields(exp) + mirror_problems(exp):
+    for field, message in unused_fields(exp) + mirror_problems(exp) + skin_problems(exp):
         loc = tuple(field.split("."))
         line = None
         for n in range(len(loc), -1, -1):

@@ -33,7 +33,11 @@ def inputs_fingerprint(experiment: Mapping[str, Any]) -> str:
     Args:
         experiment: The experiment as its run records it (``Experiment.model_dump(mode="json")``).
     """
+    from suctionbench.harness.runs.schema import drop_default_skin
+
     data = {k: v for k, v in experiment.items() if k not in NOT_INPUTS}
+    if isinstance(data.get("hand"), dict):
+        data["hand"] = drop_default_skin({"hand": dict(data["hand"])})["hand"]
     sweep = dict(data.get("sweep") or {})
     sweep.pop("seeds", None)
     data["sweep"] = sweep

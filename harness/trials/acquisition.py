@@ -24,6 +24,7 @@ from suctionbench.harness.model.geometry import make_body, quat_about_x, quat_to
 from suctionbench.harness.model.hand import HandMechanics, TendonHand
 from suctionbench.harness.model.hand_model import FINGERS, hand_spec
 from suctionbench.harness.model.scene import PairFriction, Scene
+from suctionbench.harness.model.skin import Skin
 from suctionbench.harness.model.water import WaterForces
 from suctionbench.harness.physics import (
     CYLINDER_DRAG_COEFFICIENT,
@@ -177,6 +178,13 @@ def build_scene(trial: AcquisitionTrial) -> tuple[Scene, Any]:
     return scene, hand
 
 
+def skin_of(hand, trial: AcquisitionTrial) -> Skin | None:
+    """The hand's skin (`harness.model.skin`) under the trial's mechanics; None without one."""
+    if not hand.skin_joint_names:
+        return None
+    return Skin(hand, HandMechanics.load(**dict(trial.mechanics)))
+
+
 def _finger_of(link: str) -> str | None:
     for finger in FINGERS:
         if link.startswith(finger + "_"):
@@ -196,12 +204,15 @@ class HarnessHooks:
     def __init__(self, trial: AcquisitionTrial, adapter, scene: Scene, hand):
         self.adapter = adapter
         self.scene = scene
+        mechanics = HandMechanics.load(**dict(trial.mechanics))
         self.tendon = TendonHand(
             hand,
-            HandMechanics.load(**dict(trial.mechanics)),
+            mechanics,
             closing_time_s=trial.close_time_s,
             timestep_s=trial.timestep_s,
         )
+
+        self.skin = skin_of(hand, trial)
         self.q_open = np.asarray(hand.joint_lower_rad)
         self.water = None
         self.finger_water = None
@@ -231,6 +242,8 @@ class HarnessHooks:
         adapter = self.adapter
         q, qd, state, positions, normals = adapter.read_state("object", self.suction)
         tau = self.tendon.torques(t_s, q, qd)
+        if self.skin is not None:
+            self.skin.add_to(tau, q, qd)
         if self.finger_water is not None:
             links, rotations = adapter.link_poses(self.finger_water.links)
             tau = tau + self.finger_water.torques(links, rotations, qd)
@@ -257,7 +270,7 @@ def prepare(trial: AcquisitionTrial):
     """Build the engine for a trial, open the hand, and make its per-step hooks."""
     scene, hand = build_scene(trial)
     adapter = rig.build_engine(trial, scene)
-    adapter.set_joint_state(np.asarray(hand.joint_lower_rad), np.zeros(len(hand.joint_names)))
+    adapter.set_joint_state(hand.open_pose(), np.zeros(len(hand.joint_names)))
     return adapter, HarnessHooks(trial, adapter, scene, hand)
 
 

@@ -155,7 +155,7 @@ class FingerGeometry:
 @lru_cache(maxsize=1)
 def finger_geometry() -> FingerGeometry:
     """The pinching fingers' geometry, from `hand_description/rsrx_hand.urdf.xacro`."""
-    d = {k: float(v) for k, v in xacro_defaults().items()}
+    d = {k: float(v) for k, v in xacro_defaults().items() if k != "skin"}
     length = d["finger_length_m"]
     distal = DISTAL_START_FRACTION * length
     return FingerGeometry(

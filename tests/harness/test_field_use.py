@@ -39,6 +39,7 @@ CHANGES: dict[str, dict[str, Any]] = {
     "tags": {"tags": ["other"]},
     "engines": {"engines": ["mujoco"]},
     "rig": {"rig": "hand"},
+    "hand.skin": {"hand": {"skin": True}},
     "hand.args": {"hand": {"args": {"finger_length_m": 0.125}}},
     "hand.mechanics": {"hand": {"mechanics": {"preload_nm": [0.011, 0.015, 0.02]}}},
     "object.mass_kg": {"object": {"mass_kg": 0.2}},
