@@ -361,6 +361,29 @@ def _cmd_contact_study(args) -> int:
         raise _stopped_writing(out, exc) from None
 
 
+def _stiffnesses_arg(text: str) -> list[float]:
+    try:
+        values = [float(v) for v in text.split(",") if v.strip()]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a list of numbers: {text!r}") from None
+    if not values or not all(v > 0 and math.isfinite(v) for v in values):
+        raise argparse.ArgumentTypeError(f"takes positive stiffnesses in N/m, got {text!r}")
+    return values
+
+
+def _cmd_skin_study(args) -> int:
+    from suctionbench.harness.skin_study import run_study
+
+    out = Path(args.out) if args.out else Path("results/runs") / f"skin-study-{args.profile}"
+    _usable_out_dir(out)
+    try:
+        return run_study(
+            profile=args.profile, stiffnesses=args.stiffnesses, out=out, **_execution(args)
+        )
+    except OSError as exc:
+        raise _stopped_writing(out, exc) from None
+
+
 def _versions_arg(text: str) -> list[str]:
     versions = [v.strip() for v in text.split(",") if v.strip()]
     if not versions:
@@ -571,6 +594,24 @@ def build_parser() -> argparse.ArgumentParser:
         study, tuple(ENGINES), contact=False, default_out="results/runs/contact-study-<profile>"
     )
     study.set_defaults(func=_cmd_contact_study)
+    from suctionbench.harness.skin_study import STIFFNESSES_N_PER_M
+
+    skin = sub.add_parser(
+        "skin-study",
+        help="the PVC grid with the orifice's skin at several stiffnesses and without it, on "
+        "stiff contact, and its report",
+    )
+    _add_execution_args(
+        skin, tuple(ENGINES), contact=False, default_out="results/runs/skin-study-<profile>"
+    )
+    skin.add_argument(
+        "--stiffnesses",
+        type=_stiffnesses_arg,
+        default=list(STIFFNESSES_N_PER_M),
+        metavar="K1,K2,...",
+        help="skin stiffnesses [N/m]",
+    )
+    skin.set_defaults(func=_cmd_skin_study)
     return parser
 
 

@@ -1,0 +1,155 @@
+"""`suctionbench skin-study`: the PVC tube's suction and drag gains against the skin's stiffness.
+
+Runs the PVC tube grid (Sec. IV-A, Figs. 6-7) once per skin stiffness (`hand.skin: true`,
+`harness.model.skin`, contact `matched`) and once without the skin (contact `matched`), each
+into its own run directory under ``--out`` and resuming as `reproduce` does; then writes
+``skin_report.md`` with the table of gains, the engines' spread at each stiffness, where each
+engine reaches the paper's 34 %, and the figure ``figures/skin_gain_vs_stiffness.png``.
+``study.json`` names the runs. A skin's trials run at the step it holds
+(`harness.model.skin.skin_timestep_s`: 1 ms at 700 N/m, 0.125 ms at 1e5 N/m), so the stiff
+end costs several times the soft one.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+import time
+from pathlib import Path
+
+import pandas as pd
+
+from suctionbench.harness.paths import EXPERIMENTS_DIR
+from suctionbench.harness.reproduce import run_experiment
+from suctionbench.harness.runs.schema import SCHEMA_VERSION, Experiment, load_experiment
+from suctionbench.harness.runs.store import atomic_write
+from suctionbench.harness.scoring.report import skin as finding
+from suctionbench.harness.scoring.report.canvas import _DPI
+from suctionbench.harness.scoring.report.common import FIGURES_DIR
+from suctionbench.harness.scoring.report.fig_skin import draw_gains_vs_stiffness
+from suctionbench.harness.scoring.run_data import load_run
+
+GRID = "pvc_tube_grid"
+REPORT_FILE = "skin_report.md"
+FIGURE_FILE = "skin_gain_vs_stiffness.png"
+STIFFNESSES_N_PER_M = (700.0, 2000.0, 7900.0, 20000.0, 100000.0)
+"""From about MuJoCo's default softness on the tube (700 N/m) through the default skin
+(7.9e3 N/m, hand_description/mechanics.yaml) to nearly rigid (1e5 N/m)."""
+STUDY_ENGINES = ("mujoco", "pybullet", "dart", "klampt")
+
+
+def with_skin(experiment: Experiment, stiffness_n_per_m: float | None) -> Experiment:
+    """The experiment on stiff contact, with a skin of `stiffness_n_per_m` (None: none)."""
+    data = experiment.model_dump()
+    hand = dict(data["hand"])
+    mechanics = dict(hand.get("mechanics") or {})
+    if stiffness_n_per_m is None:
+        hand["skin"] = False
+        mechanics = {k: v for k, v in mechanics.items() if not k.startswith("skin_")}
+    else:
+        hand["skin"] = True
+        mechanics["skin_stiffness_n_per_m"] = float(stiffness_n_per_m)
+    hand["mechanics"] = mechanics
+    return Experiment.model_validate({**data, "hand": hand, "contact": "matched"})
+
+
+def _settings(stiffnesses) -> list[float | None]:
+    return [*sorted(float(k) for k in stiffnesses), None]
+
+
+def run_study(
+    profile: str = "quick",
+    engines=STUDY_ENGINES,
+    stiffnesses=STIFFNESSES_N_PER_M,
+    out=None,
+    workers=None,
+    executor="local",
+    scheduler=None,
+) -> int:
+    """Run the PVC grid per skin setting, then the report.
+
+    Returns:
+        0 when every run finished (the report is written either way), 3 when one did not.
+    """
+    out_dir = Path(out) if out else Path("results/runs") / f"skin-study-{profile}"
+    out_dir.mkdir(parents=True, exist_ok=True)
+    start = time.perf_counter()
+    base = load_experiment(EXPERIMENTS_DIR / f"{GRID}.yaml", profile)
+    runs: dict[str, str] = {}
+    failed = False
+    for stiffness in _settings(stiffnesses):
+        setting = finding.setting_name(stiffness)
+        sub = f"{GRID}-{setting}"
+        began = time.perf_counter()
+        print(f"[{sub}] {base.paper}", file=sys.stderr)
+        table = run_experiment(
+            with_skin(base, stiffness), out_dir / sub, engines=engines, workers=workers,
+            executor=executor, scheduler=scheduler, profile=profile,
+        )  # fmt: skip
+        failed |= table is None
+        print(f"[{sub}] {time.perf_counter() - began:.0f} s", file=sys.stderr)
+        runs[setting] = sub
+    index = {
+        "schema_version": SCHEMA_VERSION,
+        "kind": "skin_study",
+        "profile": profile,
+        "engines": list(engines),
+        "stiffnesses_n_per_m": sorted(float(k) for k in stiffnesses),
+        "runs": runs,
+    }
+    text = json.dumps(index, indent=2) + "\n"
+    atomic_write(out_dir / "study.json", lambda tmp: tmp.write_text(text, encoding="utf-8"))
+    report = write_study_report(out_dir)
+    print(f"skin study in {time.perf_counter() - start:.0f} s", file=sys.stderr)
+    print(f"report: {report}")
+    return 3 if failed else 0
+
+
+def study_rows(out_dir: Path) -> pd.DataFrame:
+    """`finding.COLUMNS`, one row per engine x setting the study's runs have scored."""
+    index = json.loads((Path(out_dir) / "study.json").read_text(encoding="utf-8"))
+    rows = []
+    for setting, sub in index["runs"].items():
+        path = Path(out_dir) / sub
+        if not (path / "run.json").is_file():
+            continue
+        data = load_run(path).experiments.get(GRID)
+        if data is None:
+            continue
+        stiffness = None if setting == finding.RIGID else float(setting.split("-", 1)[1])
+        rows += finding.gains_of(setting, stiffness, data.table, dict(data.params))
+    return pd.DataFrame(rows, columns=list(finding.COLUMNS))
+
+
+def write_study_report(out_dir: Path) -> Path:
+    """Write ``skin_report.md`` and its figure from the study's run directories."""
+    out_dir = Path(out_dir)
+    index = json.loads((out_dir / "study.json").read_text(encoding="utf-8"))
+    rows = study_rows(out_dir)
+    figures = out_dir / FIGURES_DIR
+    figures.mkdir(parents=True, exist_ok=True)
+    fig, note = draw_gains_vs_stiffness(rows)
+    fig.savefig(figures / FIGURE_FILE, dpi=_DPI)
+    lines = [
+        "# Skin finding: PVC suction and drag gains against the orifice's skin",
+        "",
+        f"Profile `{index['profile']}`; engines {', '.join(index['engines'])}; contact "
+        "`matched` in every run (the engines' own contacts stiff, docs/skin.md). Gains as the "
+        "claims score them: `suction_gain_pct` = 100 (A_drag+suction - A_drag) / A_drag "
+        "(paper: +34 %, Sec. IV-A) and `drag_gain_pct` = 100 (A_drag - A_none) / A_none. "
+        "Runs: " + ", ".join(f"`{sub}`" for sub in index["runs"].values()) + ".",
+        "",
+        "Suction gain / drag gain [%] per engine and skin stiffness:",
+        "",
+        *finding.table_markdown(rows),
+        "",
+        *(f"- {s}" for s in finding.spread_sentences(rows)),
+        *(f"- {s}" for s in finding.paper_crossings(rows)),
+        "",
+        f"![PVC suction gain vs skin stiffness]({FIGURES_DIR}/{FIGURE_FILE})"
+        + (f" ({note})" if note else ""),
+        "",
+    ]
+    path = out_dir / REPORT_FILE
+    path.write_text("\n".join(lines), encoding="utf-8")
+    return path
