@@ -296,3 +296,16 @@ def test_the_report_names_each_engines_time_step_and_the_contact(tmp_path):
     }
     assert steps == {"dart": "0.5 ms", "mujoco": "1 ms"}
     assert "- contact: default (" in head
+
+
+def test_the_report_names_the_orifice_skin(tmp_path):
+    run = make_reproduce_run(tmp_path / "run")
+    assert "- orifice skin: none (" in write_report(run).read_text()
+    info_path = run / "pvc_tube_grid" / "run.json"
+    info = json.loads(info_path.read_text())
+    skin = {"skin": True, "mechanics": {"skin_stiffness_n_per_m": 2e4}}
+    info["metadata"] = {"experiment": {"kind": "acquisition", "contact": "matched", "hand": skin}}
+    info_path.write_text(json.dumps(info))
+    head = write_report(run).read_text().split("**Headline", 1)[0]
+    assert "- orifice skin: 20000 N/m, damping ratio 0.1 (" in head
+    assert "- contact: matched (" in head

@@ -107,6 +107,10 @@ def write_report(
         f"- contact: {contacts} (`default`: each engine's own contact softness; `matched`: "
         "the probe-matched settings of `adapters/contact_profiles.py`)"
     )
+    lines.append(
+        f"- orifice skin: {', '.join(_skins(run)) or 'none'} (`none`: the pad is the distal "
+        "phalanx's face; a stiffness: the harness's skin, docs/skin.md)"
+    )
     lines.append("")
     lines += _headline_section(report)
     lines += _known_section(report, published)
@@ -162,6 +166,28 @@ def _contacts(run: RunData) -> list[str]:
         experiment = meta.get("experiment") if isinstance(meta, dict) else None
         if isinstance(experiment, dict):
             found.add(str(experiment.get("contact", "default")))
+    return sorted(found)
+
+
+def _skins(run: RunData) -> list[str]:
+    """The orifice skins (`hand.skin`, its stiffness) of the run's acquisition experiments."""
+    from suctionbench.harness.model.hand import HandMechanics
+
+    found = set()
+    for data in run.experiments.values():
+        meta = (data.info or {}).get("metadata")
+        experiment = meta.get("experiment") if isinstance(meta, dict) else None
+        if not isinstance(experiment, dict) or experiment.get("kind") != "acquisition":
+            continue
+        hand = experiment.get("hand") or {}
+        if not hand.get("skin"):
+            found.add("none")
+            continue
+        mechanics = HandMechanics.load(**(hand.get("mechanics") or {}))
+        found.add(
+            f"{mechanics.skin_stiffness_n_per_m:g} N/m, damping ratio "
+            f"{mechanics.skin_damping_ratio:g}"
+        )
     return sorted(found)
 
 
