@@ -3,7 +3,8 @@
 `default` is every adapter's `DEFAULT_SOLVER` (no override). `matched` makes the fingertip pad
 rest at the same gap with the same stiffness in every engine (docs/contact_compliance.md):
 derived from the contact probe only (`harness.trials.contact_probe`, the pad on the plate at
-1 N), never from an acquisition result.
+1 N), never from an acquisition result. `stiff` is the contact under the orifice's skin
+(docs/skin.md): each engine's as stiff as its step allows, from the skinned probe only.
 """
 
 from __future__ import annotations
@@ -43,6 +44,20 @@ PROFILES: dict[str, dict[str, dict[str, Any]]] = {
         # Klamp't: kStiffness/kDamping (`contact_stiffness_n_per_m`) 1e5 N/m with 53 or 200 N s/m
         # left the pad moving (0.3-0.5 mm/s after 0.3 s) at 3.7e4 or 1.5e6 N/m: no linear
         # spring to match, so the rigid default stays; it rests at -0.0000 mm on the plate.
+    },
+    "stiff": {
+        # Under the orifice's skin (harness.model.skin, docs/skin.md): every engine's contact
+        # far stiffer than the skin, so that the skin is the compliance a grasp feels. MuJoCo:
+        # a 1 ms time constant (MuJoCo keeps it >= 2 steps): the skinned probe at 7.9e3 N/m
+        # reads 7855 N/m on the plate and 7811 on the tube (5.3 ms, the matched profile's,
+        # gave 6810 and 5985). Klamp't: its boundary layer thinner than half the 2 mm skin
+        # pad, so that preshrink keeps the pad whole (at its 2.5 mm default the pad's padded
+        # face stood 3 mm proud of the true one). PyBullet and DART: their rigid defaults.
+        "mujoco": {
+            "contact_solref": (0.001, 1.0),
+            "contact_solimp": (0.99, 0.99, 0.001, 0.5, 2.0),
+        },
+        "klampt": {"collision_padding_m": 0.0008},
     },
 }
 

@@ -9,7 +9,10 @@ skin where it works, in the hand (`hand.skin: true`, `harness.model.skin`), two 
   for 0.4 s. Reported: the pads' largest excursion while free (a mechanism that needs no load
   to move is wrong) and the mean deflection over the last 0.1 s against F / k.
 * `grasp`: the centred 48 mm PVC tube of Sec. IV-A (drag and suction), full hold, contact
-  `matched`: the outcome, the tendon tension and each pad's final deflection.
+  `stiff`: the outcome, the tendon tension and each pad's final deflection.
+* `probe`: the contact probe with the skin (`harness.trials.skin_probe`) on the plate and on
+  the tube at 0.5, 1 and 2 N, contact `stiff`: the orifice's resting gap and the fingertip's
+  stiffness (skin and contact in series).
 
 Mechanisms (`press` only; `grasp` runs the shipped one):
 
@@ -24,7 +27,7 @@ Mechanisms (`press` only; `grasp` runs the shipped one):
     .venv/bin/python bench/skin_mechanism.py [--engines mujoco,pybullet,dart,klampt]
         [--stiffness-n-per-m 7900] [--json OUT.json]
 
-The defaults take about 2 CPU-minutes (DART's grasp at 0.5 ms is most of it).
+The defaults take about 3 CPU-minutes (DART's and Klamp't's grasps are most of it).
 """
 
 from __future__ import annotations
@@ -83,7 +86,7 @@ def _experiment(stiffness_n_per_m: float, full_hold=False, damping_ratio=None):
     data["hand"] = {"skin": True, "mechanics": {"skin_stiffness_n_per_m": stiffness_n_per_m}}
     if damping_ratio is not None:
         data["hand"]["mechanics"]["skin_damping_ratio"] = damping_ratio
-    data["contact"] = "matched"
+    data["contact"] = "stiff"
     if full_hold:
         data["timing"]["end_when_settled"] = False
     path = Path(tempfile.mkdtemp()) / "skin_bench.yaml"
@@ -258,6 +261,43 @@ def grasp(engine: str, stiffness_n_per_m: float) -> dict:
     }
 
 
+def probe(engine: str, surface: str, force_n: float, stiffness_n_per_m: float) -> dict:
+    """The contact probe with the skin (`harness.trials.skin_probe`) on the stiff contact."""
+    from suctionbench.adapters.contact_profiles import contact_settings
+    from suctionbench.harness.trials.contact_probe import ContactProbeTrial, run_contact_probe
+
+    exp = _experiment(stiffness_n_per_m)
+    mechanics = HandMechanics.load(**exp.hand.mechanics)
+    trial = ContactProbeTrial(
+        engine=engine,
+        surface=surface,
+        normal_force_n=force_n,
+        timestep_s=_centred(exp, engine, "no_hydro").timestep_s,
+        solver=tuple(sorted(contact_settings("stiff", engine).items())),
+        skin_stiffness_n_per_m=mechanics.skin_stiffness_n_per_m,
+        skin_damping_ratio=mechanics.skin_damping_ratio,
+    )
+    t0 = time.process_time()
+    with _quiet_stdout():
+        result = run_contact_probe(trial)
+    return {
+        "case": "probe",
+        "engine": engine,
+        "surface": surface,
+        "normal_force_n": force_n,
+        "stiffness_n_per_m": stiffness_n_per_m,
+        "timestep_s": trial.timestep_s,
+        "outcome": result.outcome,
+        "resting_gap_mm": result.resting_gap_m * 1e3,
+        "probe_stiffness_n_per_m": result.normal_stiffness_n_per_m,
+        "cpu_s": time.process_time() - t0,
+    }
+
+
+PROBE_SURFACES = ("plate", "tube")
+PROBE_FORCES_N = (0.5, 1.0, 2.0)
+
+
 def run(engines, stiffness_n_per_m: float) -> list[dict]:
     rows = []
     for engine in engines:
@@ -267,6 +307,10 @@ def run(engines, stiffness_n_per_m: float) -> list[dict]:
             rows.append(press(engine, "native", stiffness_n_per_m, NATIVE_STABLE_DAMPING_RATIO))
     for engine in engines:
         rows.append(grasp(engine, stiffness_n_per_m))
+    for engine in engines:
+        for surface in PROBE_SURFACES:
+            for force in PROBE_FORCES_N:
+                rows.append(probe(engine, surface, force, stiffness_n_per_m))
     return rows
 
 
@@ -299,6 +343,18 @@ def render(rows: list[dict]) -> str:
         tension = ", ".join(f"{t:g}" for t in r["tension_n"])
         out.append(
             f"| {r['engine']} | {r['timestep_s'] * 1e3:g} | {r['outcome']} | {tension} | {forces} |"
+        )
+    out += [
+        "",
+        "| engine | surface | press (N) | step (ms) | outcome | resting gap (mm) | "
+        "stiffness (N/m) |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for r in (r for r in rows if r["case"] == "probe"):
+        out.append(
+            f"| {r['engine']} | {r['surface']} | {r['normal_force_n']:g} | "
+            f"{r['timestep_s'] * 1e3:g} | {r['outcome']} | {_num(r['resting_gap_mm'], '+.4f')} | "
+            f"{_num(r['probe_stiffness_n_per_m'], '.0f')} |"
         )
     return "\n".join(out)
 

@@ -1,7 +1,7 @@
 """`suctionbench skin-study`: the PVC tube's suction and drag gains against the skin's stiffness.
 
 Runs the PVC tube grid (Sec. IV-A, Figs. 6-7) once per skin stiffness (`hand.skin: true`,
-`harness.model.skin`, contact `matched`) and once without the skin (contact `matched`), each
+`harness.model.skin`, contact `stiff`) and once without the skin (contact `stiff`), each
 into its own run directory under ``--out`` and resuming as `reproduce` does; then writes
 ``skin_report.md`` with the table of gains, the engines' spread at each stiffness, where each
 engine reaches the paper's 34 %, and the figure ``figures/skin_gain_vs_stiffness.png``.
@@ -50,7 +50,7 @@ def with_skin(experiment: Experiment, stiffness_n_per_m: float | None) -> Experi
         hand["skin"] = True
         mechanics["skin_stiffness_n_per_m"] = float(stiffness_n_per_m)
     hand["mechanics"] = mechanics
-    return Experiment.model_validate({**data, "hand": hand, "contact": "matched"})
+    return Experiment.model_validate({**data, "hand": hand, "contact": "stiff"})
 
 
 def _settings(stiffnesses) -> list[float | None]:
@@ -134,9 +134,10 @@ def write_study_report(out_dir: Path) -> Path:
         "# Skin finding: PVC suction and drag gains against the orifice's skin",
         "",
         f"Profile `{index['profile']}`; engines {', '.join(index['engines'])}; contact "
-        "`matched` in every run (the engines' own contacts stiff, docs/skin.md). Gains as the "
-        "claims score them: `suction_gain_pct` = 100 (A_drag+suction - A_drag) / A_drag "
-        "(paper: +34 %, Sec. IV-A) and `drag_gain_pct` = 100 (A_drag - A_none) / A_none. "
+        "`stiff` in every run (the engines' own contacts stiff under the skin, docs/skin.md). "
+        "Gains as the claims score them: `suction_gain_pct` = "
+        "100 (A_drag+suction - A_drag) / A_drag (paper: +34 %, Sec. IV-A) and "
+        "`drag_gain_pct` = 100 (A_drag - A_none) / A_none. "
         "Runs: " + ", ".join(f"`{sub}`" for sub in index["runs"].values()) + ".",
         "",
         "Suction gain / drag gain [%] per engine and skin stiffness:",

@@ -65,3 +65,10 @@ def test_the_skin_tables_are_the_committed_measurement():
         assert abs(press[(engine, "harness", 0.1)]["ratio"] - 1.0) < 1e-3
     assert press[("dart", "native", 1.0)]["ratio"] > 3.0  # the prose's "3.2-4.5 times"
     assert abs(press[("pybullet", "native", 1.0)]["ratio"] - 0.79) < 0.01  # "only 79 % of F / k"
+    probe = [r for r in rows if r["case"] == "probe"]
+    stiffness = [r["probe_stiffness_n_per_m"] for r in probe]
+    assert len(probe) == 24 and all(r["outcome"] == "static" for r in probe)
+    assert (max(stiffness) - min(stiffness)) / max(stiffness) < 0.10  # the probe agrees
+    off = [r for r in probe if abs(r["resting_gap_mm"]) > 0.011]
+    assert {(r["engine"], r["surface"]) for r in off} == {("klampt", "tube")}  # its facets
+    assert all(abs(r["resting_gap_mm"] - 0.0579) < 5e-4 for r in off)

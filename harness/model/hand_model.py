@@ -44,18 +44,24 @@ def _check_args(args: dict[str, str]) -> None:
 
 def compile_urdf(args: dict[str, str | float | int] | None = None) -> Path:
     """Compile the hand with xacro arguments; returns the cached URDF path."""
-    from xacrodoc import XacroDoc
-
     subargs = {k: str(v) for k, v in sorted((args or {}).items())}
     _check_args(subargs)
+    return _compile(XACRO_PATH, subargs)
+
+
+def _compile(xacro_path: Path, subargs: dict[str, str]) -> Path:
+    """Compile a xacro with its arguments into the build folder, cached by content hash."""
+    from xacrodoc import XacroDoc
+
     key = hashlib.sha256(
-        XACRO_PATH.read_bytes() + json.dumps(subargs, sort_keys=True).encode()
+        xacro_path.read_bytes() + json.dumps(subargs, sort_keys=True).encode()
     ).hexdigest()[:16]
-    out = BUILD_DIR / f"rsrx_hand_{key}.urdf"
+    stem = "rsrx_hand" if xacro_path == XACRO_PATH else xacro_path.name.split(".")[0]
+    out = BUILD_DIR / f"{stem}_{key}.urdf"
     if out.exists():
         return out
     BUILD_DIR.mkdir(parents=True, exist_ok=True)
-    text = XacroDoc.from_file(str(XACRO_PATH), subargs=subargs).to_urdf_string()
+    text = XacroDoc.from_file(str(xacro_path), subargs=subargs).to_urdf_string()
     fd, tmp = tempfile.mkstemp(dir=BUILD_DIR, suffix=".urdf.tmp")
     with os.fdopen(fd, "w") as f:
         f.write(text)
@@ -92,6 +98,31 @@ def _describe(urdf_path: str) -> HandSpec:
 def hand_spec(args: dict[str, str | float | int] | None = None) -> HandSpec:
     """The compiled hand: URDF path and its joint, link, orifice and distal-link names."""
     return _describe(str(compile_urdf(args)))
+
+
+SKIN_PROBE_XACRO_PATH = HAND_DIR / "skin_probe.urdf.xacro"
+SKIN_PROBE_STAGE = "probe_stage"
+SKIN_PROBE_SKIN = "probe_skin"
+
+
+def skin_probe_spec(surface_top_m: float, args: dict[str, str | float] | None = None) -> HandSpec:
+    """The contact probe's rig with the skin (`hand_description/skin_probe.urdf.xacro`): a
+    stage and a skin joint, one orifice frame on the pad."""
+    subargs = {"surface_top_m": repr(float(surface_top_m))}
+    subargs.update({k: str(v) for k, v in (args or {}).items()})
+    path = _compile(SKIN_PROBE_XACRO_PATH, subargs)
+    root = ET.parse(path).getroot()
+    movable = [el for el in root.findall("joint") if el.get("type") == "prismatic"]
+    return HandSpec(
+        urdf_path=str(path),
+        joint_names=tuple(el.get("name") for el in movable),
+        link_names=tuple(el.get("name") for el in root.findall("link")),
+        frame_names=("probe_orifice",),
+        distal_link_names=("probe_pad",),
+        joint_lower_rad=tuple(float(el.find("limit").get("lower")) for el in movable),
+        joint_upper_rad=tuple(float(el.find("limit").get("upper")) for el in movable),
+        skin_joint_names=(SKIN_PROBE_SKIN,),
+    )
 
 
 def export(fmt: str, out: Path, args: dict[str, str] | None = None) -> Path:

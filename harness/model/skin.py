@@ -9,7 +9,7 @@ pad rides on a prismatic joint `<finger>_skin` along its outward normal
 
 (k, zeta: `hand_description/mechanics.yaml`, `skin`; m_pad: the pad link's mass in the URDF),
 q > 0 the skin stretched (the pad moved out), q < 0 compressed. The engines' own contacts are
-stiff under it (`contact: matched`), so the compliance a grasp feels is this one.
+stiff under it (`contact: stiff`), so the compliance a grasp feels is this one.
 
 Why the harness's force, explicit, in every engine: it is the one mechanism that is the same
 everywhere and exact in statics (a pad at rest under a load N sits N / k in). The engines' own

@@ -144,11 +144,21 @@ def skin_problems(exp: Experiment) -> list[tuple[str, str]]:
     if skin is None:
         return []
     problems = []
-    if exp.contact != "matched":
+    if exp.kind == "contact_probe":
+        for name in exp.hand.mechanics:
+            if not name.startswith("skin_"):
+                problems.append(
+                    (
+                        f"hand.mechanics.{name}",
+                        "has no effect on a contact probe: its rig takes the skin's stiffness "
+                        "and damping only",
+                    )
+                )
+    if exp.contact != "stiff":
         problems.append(
             (
                 "contact",
-                "the skin needs the engines' stiff contacts under it (contact: matched), so "
+                "the skin needs the engines' stiff contacts under it (contact: stiff), so "
                 "that the compliance a grasp feels is the skin's",
             )
         )
@@ -348,15 +358,25 @@ def _pinch(exp: Experiment, engines: list[str]) -> list:
 def _contact_probe(exp: Experiment, engines: list[str]) -> list:
     from suctionbench.harness.trials.contact_probe import ContactProbeTrial
 
+    skin = {}
+    if exp.hand.skin:
+        from suctionbench.harness.model.hand import HandMechanics
+
+        mechanics = HandMechanics.load(**exp.hand.mechanics)
+        skin = {
+            "skin_stiffness_n_per_m": mechanics.skin_stiffness_n_per_m,
+            "skin_damping_ratio": mechanics.skin_damping_ratio,
+        }
     return [
         ContactProbeTrial(
             engine=engine,
             surface=surface,
             normal_force_n=force,
             **_suction_fields(exp),
-            timestep_s=exp.timing.timestep_for(engine),
+            timestep_s=trial_timestep_s(exp, engine),
             seed=seed,
             solver=solver,
+            **skin,
         )
         for engine in engines
         for solver, surface, force, seed in itertools.product(

@@ -102,6 +102,8 @@ FIELD_USE: dict[str, frozenset[str]] = {
     "contact_probe": frozenset(
         {
             "engines",
+            "hand.skin",
+            "hand.mechanics",
             "medium.density_kgm3",
             "timing.timestep_s",
             "timing.normal_force_n",

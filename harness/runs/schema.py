@@ -35,7 +35,7 @@ from suctionbench.harness.trials.timestep import default_timestep_s
 SCHEMA_VERSION = 1
 PROFILES = ("quick", "paper", "ci")
 TRIAL_KINDS = ("acquisition", "friction", "pinch", "suction_curve", "pinch_map", "contact_probe")
-CONTACT_PROFILES = ("default", "matched")
+CONTACT_PROFILES = ("default", "matched", "stiff")
 """The named contact settings: the adapters' defaults, or `adapters.contact_profiles.MATCHED`."""
 ACQUISITION_CONDITIONS = ("no_hydro", "drag", "drag_suction")
 PINCH_CONDITIONS = ("no_suction", "suction")
@@ -488,10 +488,11 @@ class Experiment(_Strict):
     timing: Timing = Timing()
     sweep: Sweep = Sweep()
     solver: dict[str, dict[str, Any]] = {}
-    contact: Literal["default", "matched"] = Field(
+    contact: Literal["default", "matched", "stiff"] = Field(
         default="default",
-        description="contact settings under `solver:`: the adapters' defaults, or the matched "
-        "profile (adapters.contact_profiles; docs/contact_compliance.md)",
+        description="contact settings under `solver:`: the adapters' defaults, the matched "
+        "profile (docs/contact_compliance.md), or the stiff one the skin needs (docs/skin.md; "
+        "adapters.contact_profiles)",
     )
     claims: list[str] = []
     tags: list[str] = []

@@ -115,9 +115,13 @@ class ContactProbeTrial:
     timestep_s: float | None = None
     seed: int = 0
     solver: tuple[tuple[str, Any], ...] = ()
+    skin_stiffness_n_per_m: float | None = None
+    skin_damping_ratio: float | None = None
 
     def __post_init__(self):
         resolve_timestep(self)
+        if (self.skin_stiffness_n_per_m is None) != (self.skin_damping_ratio is None):
+            raise ValueError("a skin needs both its stiffness and its damping ratio")
         if self.surface not in SURFACES:
             raise ValueError(f"unknown surface {self.surface!r}; valid: {', '.join(SURFACES)}")
         if not (self.normal_force_n > 0.0 and self.perturbation > 0.0 and self.hold_time_s > 0.0):
@@ -276,6 +280,10 @@ def _contact_force_n(adapter) -> float:
 def run_contact_probe(trial: ContactProbeTrial) -> ContactProbeResult:
     """Run one press (two phases) and measure the resting gap and stiffness; never raises for
     a simulation that blows up (`diverged`)."""
+    if trial.skin_stiffness_n_per_m is not None:
+        from suctionbench.harness.trials.skin_probe import run_skin_probe
+
+        return run_skin_probe(trial)
     wall_start = time.perf_counter()
     scene = build_scene(trial)
     adapter = rig.build_engine(trial, scene)

@@ -88,12 +88,20 @@ COMPANIONS: dict[tuple[str, str], dict[str, Any]] = {
     ("acquisition", "sweep.tilt_deg"): {"sweep": {"grid": {"mirror_x": False}}},
     ("pinch", "friction_state"): {"sweep": {"friction_states": None}},
     ("contact_probe", "timing.normal_force_n"): {"sweep": {"normal_force_n": None}},
+    # the skin runs on the stiff contact only (harness.model.skin)
+    ("acquisition", "hand.skin"): {"contact": "stiff"},
+    ("contact_probe", "hand.skin"): {"contact": "stiff"},
+    ("contact_probe", "hand.mechanics"): {"contact": "stiff", "hand": {"skin": True}},
 }
 # A different change for a kind whose experiment already holds the generic one.
 OVERRIDE: dict[tuple[str, str], dict[str, Any]] = {
     ("pinch", "conditions"): {"conditions": ["suction"]},
     ("pinch", "object.length_m"): {"object": {"length_m": 0.02}},
     ("pinch", "friction_under_suction"): {"friction_under_suction": False},
+    # a contact probe's rig takes the skin's mechanics only
+    ("contact_probe", "hand.mechanics"): {
+        "hand": {"skin": True, "mechanics": {"skin_stiffness_n_per_m": 2e4}}
+    },
     # the hand pinch sizes its prism itself and takes angles up to 19.13 deg
     ("pinch", "rig"): {
         "rig": "hand",

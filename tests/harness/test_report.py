@@ -304,8 +304,8 @@ def test_the_report_names_the_orifice_skin(tmp_path):
     info_path = run / "pvc_tube_grid" / "run.json"
     info = json.loads(info_path.read_text())
     skin = {"skin": True, "mechanics": {"skin_stiffness_n_per_m": 2e4}}
-    info["metadata"] = {"experiment": {"kind": "acquisition", "contact": "matched", "hand": skin}}
+    info["metadata"] = {"experiment": {"kind": "acquisition", "contact": "stiff", "hand": skin}}
     info_path.write_text(json.dumps(info))
     head = write_report(run).read_text().split("**Headline", 1)[0]
     assert "- orifice skin: 20000 N/m, damping ratio 0.1 (" in head
-    assert "- contact: matched (" in head
+    assert "- contact: stiff (" in head

@@ -174,6 +174,7 @@ def test_a_pinch_rig_defaults_to_the_fixture_and_the_hand_is_an_option():
     # (and without the unused options that came after it, as
     # tests/harness/test_rounds.py's hash test checks for the acquisition ones)
     assert dump.pop("contact") == "default" and dump["sweep"].pop("rays") is None
+    assert dump["hand"].pop("skin") is False
     for key in ("solver", "normal_force_n", "surfaces"):
         assert dump["sweep"].pop(key) is None
     text = json.dumps(dump, sort_keys=True)

@@ -133,7 +133,7 @@ def _skin_experiment(tmp_path, **changes):
     data = yaml.safe_load((EXPERIMENTS_DIR / "pvc_tube_grid.yaml").read_text())
     data.pop("profiles")
     data["hand"] = {"skin": True}
-    data["contact"] = "matched"
+    data["contact"] = "stiff"
     for key, value in changes.items():
         if value is None:
             data.pop(key, None)
@@ -192,3 +192,41 @@ def test_a_pressed_pad_sinks_force_over_stiffness_in_every_engine(engine):
     row = _bench().press(engine, "harness", 7900.0)
     assert row["finite"]
     assert row["deflection_um"] == pytest.approx(-1e6 / 7900.0, rel=1e-3)
+
+
+@pytest.mark.parametrize("engine", ["mujoco", "pybullet", "dart", "klampt"])
+def test_the_skinned_probe_reads_the_skin_on_the_stiff_contact(engine):
+    from suctionbench.adapters.contact_profiles import contact_settings
+    from suctionbench.harness.trials.contact_probe import ContactProbeTrial, run_contact_probe
+
+    trial = ContactProbeTrial(
+        engine=engine,
+        surface="plate",
+        normal_force_n=1.0,
+        timestep_s=2.5e-4 if engine == "klampt" else 5e-4,
+        solver=tuple(sorted(contact_settings("stiff", engine).items())),
+        skin_stiffness_n_per_m=7900.0,
+        skin_damping_ratio=0.1,
+    )
+    result = run_contact_probe(trial)
+    assert result.outcome == "static"
+    # the skin in series with a contact far stiffer: within 1 % of the skin's 7900 N/m
+    assert result.normal_stiffness_n_per_m == pytest.approx(7900.0, rel=0.01)
+    assert abs(result.resting_gap_m) < 1.1e-5  # the orifice sealed on the plate
+
+
+def test_a_contact_probe_experiment_takes_the_skin(tmp_path, capsys):
+    data = yaml.safe_load((EXPERIMENTS_DIR / "contact_compliance.yaml").read_text())
+    data.pop("profiles")
+    data["hand"] = {"skin": True, "mechanics": {"skin_stiffness_n_per_m": 2e4}}
+    data["contact"] = "stiff"
+    path = tmp_path / "probe.yaml"
+    path.write_text(yaml.safe_dump(data))
+    trials = expand(load_experiment(path))
+    assert {t.skin_stiffness_n_per_m for t in trials} == {2e4}
+    assert {t.engine: t.timestep_s for t in trials}["dart"] == 2.5e-4
+    data["hand"]["mechanics"]["preload_nm"] = [0.01, 0.015, 0.02]
+    path.write_text(yaml.safe_dump(data))
+    assert main(["validate", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert "hand.mechanics.preload_nm: has no effect on a contact probe" in err

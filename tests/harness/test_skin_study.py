@@ -17,12 +17,12 @@ from suctionbench.harness.scoring.report import skin as finding
 def test_each_setting_is_the_grid_on_stiff_contact_with_or_without_the_skin():
     base = load_experiment(EXPERIMENTS_DIR / "pvc_tube_grid.yaml", "ci")
     skinned = skin_study.with_skin(base, 2e4)
-    assert skinned.contact == "matched" and skinned.hand.skin
+    assert skinned.contact == "stiff" and skinned.hand.skin
     assert skinned.hand.mechanics["skin_stiffness_n_per_m"] == 2e4
     steps = {t.engine: t.timestep_s for t in expand(skinned)}
     assert steps == {"mujoco": 2.5e-4, "pybullet": 2.5e-4, "dart": 2.5e-4, "klampt": 2.5e-4}
     rigid = skin_study.with_skin(skinned, None)
-    assert rigid.contact == "matched" and not rigid.hand.skin
+    assert rigid.contact == "stiff" and not rigid.hand.skin
     assert "skin_stiffness_n_per_m" not in rigid.hand.mechanics
     assert {t.engine: t.timestep_s for t in expand(rigid)}["dart"] == 1e-3
 

@@ -2,7 +2,7 @@
 
 Pure tables and text of `harness.skin_study`'s ``skin_report.md`` (its figure is
 `draw_gains_vs_stiffness`): one row per engine x setting, each setting a skin stiffness or
-`RIGID` (no skin, the engines' stiff `matched` contact); the engines' spread of the suction
+`RIGID` (no skin, the engines' stiff contact (`contact: stiff`)); the engines' spread of the suction
 gain at each setting; and where, if anywhere in the sampled range, each engine's gain crosses
 the paper's 34 % (Sec. IV-A, "suction increases the grasp region area by 34 %"). No number is
 written in by hand.
@@ -20,7 +20,7 @@ import pandas as pd
 from suctionbench.harness.scoring.metrics import experiment_metrics
 
 RIGID = "rigid"
-"""The setting without the skin: the engines' own contacts, stiff (`contact: matched`)."""
+"""The setting without the skin: the engines' own contacts, stiff (`contact: stiff`)."""
 PAPER_SUCTION_GAIN_PCT = 34.0
 """Sec. IV-A: "suction increases the grasp region area by 34 %"."""
 COLUMNS = ("engine", "setting", "stiffness_n_per_m", "suction_gain_pct", "drag_gain_pct")

@@ -105,7 +105,8 @@ def write_report(
         lines.append(f"- {engine}: {version}" + (f"; time step {step}" if step else ""))
     lines.append(
         f"- contact: {contacts} (`default`: each engine's own contact softness; `matched`: "
-        "the probe-matched settings of `adapters/contact_profiles.py`)"
+        "the probe-matched settings of `adapters/contact_profiles.py`; `stiff`: the stiff "
+        "contact under the skin)"
     )
     lines.append(
         f"- orifice skin: {', '.join(_skins(run)) or 'none'} (`none`: the pad is the distal "
