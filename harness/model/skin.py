@@ -16,7 +16,8 @@ everywhere and exact in statics (a pad at rest under a load N sits N / k in). Th
 joint springs are not (docs/skin.md, bench/skin_mechanism.py: a finger on its stop, 1 N on each
 pad, F / k = 127 um at 7.9e3 N/m): at the shipped damping MuJoCo's and PyBullet's diverge at
 1 ms; critically damped, MuJoCo's is exact, PyBullet's motor deflects 79 % of F / k, and DART's
-implicit spring and damper, which its impulse solver does not see, 3.2-4.5 times F / k.
+implicit spring and damper 3.2-4.5 times F / k (a lone pad on either holds F / k exactly: the
+finger's stop constraints acting through the pad are what breaks them).
 Klamp't has none.
 
 The price is the step: the pad weighs about a gram, and semi-implicit Euler with both terms
