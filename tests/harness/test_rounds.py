@@ -260,6 +260,7 @@ def test_the_hash_of_an_experiment_without_searches_is_unchanged():
     for key in ("solver", "normal_force_n", "surfaces"):
         assert data["sweep"].pop(key) is None
     assert data.pop("contact") == "default" and data.pop("rig") == "fixture"
+    assert data["hand"].pop("skin") is False
     old = hashlib.sha256(json.dumps(data, sort_keys=True).encode()).hexdigest()[:16]
     assert experiment.content_hash() == old
 
