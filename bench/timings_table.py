@@ -106,7 +106,14 @@ def main(argv: list[str]) -> int:
         args = parser.parse_args(argv[1:])
         print(record(args.file, args.log, args.command, args.what, args.commit, args.load))
         return 0
-    path = Path(argv[0]) if argv else DEFAULT
+    parser = argparse.ArgumentParser(
+        prog="timings_table.py",
+        description="Print the README's timings table; `record TIME_LOG ...` adds a row.",
+    )
+    parser.add_argument("file", type=Path, nargs="?", default=DEFAULT)
+    path = parser.parse_args(argv).file
+    if not path.is_file():
+        parser.error(f"{path}: no such timings file")
     print(render(json.loads(path.read_text(encoding="utf-8"))))
     return 0
 

@@ -14,7 +14,7 @@ ENGINES = {"MuJoCo": "mujoco", "PyBullet": "pybullet", "DART": "dart"}
 
 
 def _table_rows() -> dict[str, list[str]]:
-    start = README.index("<!-- generated from results/baselines/quick.json and ci.json")
+    start = README.index("<!-- generated from results/baselines/quick.json, ci.json and paper.json")
     rows = {}
     for line in README[start:].splitlines()[1:]:
         if not line.startswith("|"):
@@ -42,17 +42,17 @@ def test_the_quick_start_is_two_commands():
 
 
 @pytest.mark.parametrize("engine", sorted(ENGINES.values()))
-def test_the_result_table_is_the_quick_and_ci_baselines(engine):
-    quick, ci = (
+def test_the_result_table_is_the_quick_ci_and_paper_baselines(engine):
+    quick, ci, paper = (
         json.loads((BASELINES_DIR / f"{profile}.json").read_text(encoding="utf-8"))
-        for profile in ("quick", "ci")
+        for profile in ("quick", "ci", "paper")
     )
-    metrics = quick["metrics"]["pvc_tube_grid"][engine]
     suction, drag, held = _table_rows()[engine]
-    assert suction == f"{metrics['suction_gain_pct']:.1f} %"
-    assert drag == f"{metrics['drag_gain_pct']:.1f} %"
-    counts = [_held_and_discriminating(baseline, engine) for baseline in (quick, ci)]
-    assert held == f"{counts[0]} / {counts[1]}"
+    gains = [baseline["metrics"]["pvc_tube_grid"][engine] for baseline in (quick, paper)]
+    assert suction == " / ".join(f"{m['suction_gain_pct']:.1f} %" for m in gains)
+    assert drag == " / ".join(f"{m['drag_gain_pct']:.1f} %" for m in gains)
+    counts = [_held_and_discriminating(baseline, engine) for baseline in (quick, ci, paper)]
+    assert held == " / ".join(str(c) for c in counts)
 
 
 def _unstable(baseline) -> set[tuple[str, str]]:
@@ -62,7 +62,7 @@ def _unstable(baseline) -> set[tuple[str, str]]:
 
 def test_the_paper_profile_gains_are_those_of_the_contact_study():
     text = " ".join(README.split())
-    sentence = text.split("At the paper's 5 mm the suction gain reads", 1)[1].split(";", 1)[0]
+    sentence = text.split("at the paper's 5 mm the suction gain reads", 1)[1].split(";", 1)[0]
     study = (REPO_DIR / "docs" / "contact_compliance.md").read_text(encoding="utf-8")
     pairs = re.findall(r"([\d.]+) % in (MuJoCo|Klamp't|DART|PyBullet)", " ".join(sentence.split()))
     assert len(pairs) == 4
@@ -83,7 +83,9 @@ def test_the_drift_table_and_its_sentences_are_the_committed_history():
     assert committed["claim"].tolist() == moved["claim"].tolist()
     assert committed["change"].tolist() == moved["change"].tolist()
     assert not set(moved["to_version"]) & {"4.1.0", "4.2.0"}  # "no verdict and no value"
-    rows = history[(history["engine"] == "mujoco") & (history["claim"] != "*")]
+    # docs/drift.md reads the CI profile's history; other profiles' acceptances are not drift
+    ci_rows = history[history["profile"] == "ci"]
+    rows = ci_rows[(ci_rows["engine"] == "mujoco") & (ci_rows["claim"] != "*")]
     latest = rows.sort_values("accepted_utc").groupby(["engine_version", "claim"]).tail(1)
     verdict = latest.pivot(index="claim", columns="engine_version", values="verdict")
     drift = " ".join((REPO_DIR / "docs" / "drift.md").read_text(encoding="utf-8").split())
@@ -121,6 +123,24 @@ def test_the_baselines_readme_quotes_the_held_out_members_of_quick_json():
     assert f"an allowance of {held['allowance']} rows" in text
 
 
+def test_the_baselines_readme_quotes_the_held_out_member_of_paper_json():
+    baseline = json.loads((BASELINES_DIR / "paper.json").read_text(encoding="utf-8"))
+    held = baseline["sensitivity"]["held_out"]
+    text = BASELINES_README.split("### The paper baseline", 1)[1].split("##", 1)[0]
+    assert held["members"] == 1 and "one perturbed member" in text
+    assert f"fails {held['counts'][0]} of the {held['rows_at_stake']:.0f} rows at stake" in text
+    assert f"A mean of {held['rate']:.2f} gives a whole paper run an allowance of" in text
+    assert f"an allowance of {held['allowance']} rows" in text
+    flips = baseline["sensitivity"]["verdicts"]
+    assert sum(len(per) for per in flips.values()) == 3 and "Three verdicts flip" in text
+    assert all(set(per) == {"dart"} for per in flips.values())
+    moved = sum(
+        len(v) for per in baseline["sensitivity"]["metric_spread"].values() for v in per.values()
+    )
+    assert f"{moved} metric × engine values move" in text
+    assert len(baseline["expected_failures"]) == 28 and "its 28 expected failures" in text
+
+
 def _five_mm_gains(text: str, lead: str) -> list[tuple[str, str]]:
     sentence = " ".join(text.split()).split(lead, 1)[1].split("(paper", 1)[0].split(";", 1)[0]
     return re.findall(r"([\d.]+) % in (MuJoCo|Klamp't|DART|PyBullet)", sentence)
@@ -128,7 +148,7 @@ def _five_mm_gains(text: str, lead: str) -> list[tuple[str, str]]:
 
 def test_the_engine_findings_quote_the_contact_studys_5_mm_gains():
     findings = (REPO_DIR / "docs" / "engine_findings.md").read_text(encoding="utf-8")
-    readme_pairs = _five_mm_gains(README, "At the paper's 5 mm the suction gain reads")
+    readme_pairs = _five_mm_gains(README, "at the paper's 5 mm the suction gain reads")
     findings_pairs = _five_mm_gains(findings, "At the paper's 5 mm grid the PVC suction gain is")
     assert len(findings_pairs) == 4
     assert sorted(findings_pairs) == sorted(readme_pairs)

@@ -68,9 +68,9 @@ def test_a_run_of_an_edited_experiment_fails_check_and_a_perturbed_one_does_not(
 PROFILE_BASELINES = sorted(p for p in BASELINES_DIR.glob("*.json") if p.stem in PROFILES)
 
 
-def test_the_quick_and_ci_profiles_have_baselines():
-    """`make reproduce` (quick) and CI (ci) each compare with one."""
-    assert {p.stem for p in PROFILE_BASELINES} >= {"quick", "ci"}
+def test_every_profile_has_a_baseline():
+    """`make reproduce` (quick), CI (ci) and `reproduce --profile paper` each compare with one."""
+    assert {p.stem for p in PROFILE_BASELINES} == set(PROFILES)
 
 
 @pytest.mark.parametrize("path", PROFILE_BASELINES, ids=lambda p: p.name)
