@@ -107,29 +107,40 @@ def _axis(values, default):
     return list(values) if values else [default]
 
 
-def _skin_hand(exp: Experiment):
-    """The compiled hand and mechanics of an experiment with the skin (None without it)."""
+def _skin_hand(exp: Experiment, skin_stiffness_n_per_m: float | None = None):
+    """The compiled hand and mechanics of an experiment with the skin (None without it), at
+    `skin_stiffness_n_per_m` when given (a point of `sweep.skin_stiffness_n_per_m`)."""
     if not exp.hand.skin:
         return None
     from suctionbench.harness.model.hand import HandMechanics
     from suctionbench.harness.model.hand_model import hand_spec
 
     args = {k: str(v) for k, v in exp.hand.args.items()} | {"skin": "true"}
-    mechanics = HandMechanics.load(**exp.hand.mechanics)
-    return hand_spec(args), mechanics
+    overrides = dict(exp.hand.mechanics)
+    if skin_stiffness_n_per_m is not None:
+        overrides["skin_stiffness_n_per_m"] = skin_stiffness_n_per_m
+    return hand_spec(args), HandMechanics.load(**overrides)
 
 
-def trial_timestep_s(exp: Experiment, engine: str) -> float:
-    """The step an acquisition trial of `engine` runs at [s]: the experiment's, else the
-    engine's converged default, shortened to what the skin holds in that engine
-    (`harness.model.skin.skin_timestep_s`) when the hand has it."""
+def _skin_stiffnesses(exp: Experiment) -> list[float | None]:
+    """The skin stiffnesses an experiment's trials run at [N/m]: the swept ones, else [None]
+    (the hand's own, or no skin)."""
+    return list(exp.sweep.skin_stiffness_n_per_m or [None])
+
+
+def trial_timestep_s(
+    exp: Experiment, engine: str, skin_stiffness_n_per_m: float | None = None
+) -> float:
+    """The step a trial of `engine` runs at [s]: the experiment's, else the engine's
+    converged default, shortened to what the skin (at `skin_stiffness_n_per_m` when given)
+    holds in that engine (`harness.model.skin.skin_timestep_s`) when the hand has it."""
     given = exp.timing.timestep_s
     if isinstance(given, dict):
         given = given.get(engine)
     if given is not None:
         return float(given)
     step = exp.timing.timestep_for(engine)
-    skin = _skin_hand(exp)
+    skin = _skin_hand(exp, skin_stiffness_n_per_m)
     if skin is None:
         return step
     from suctionbench.harness.model.skin import skin_timestep_s
@@ -167,6 +178,7 @@ def skin_problems(exp: Experiment) -> list[tuple[str, str]]:
     from suctionbench.harness.model.skin import pad_masses_kg, stable_timestep_s
 
     hand, mechanics = skin
+    stiffness_n_per_m = max(exp.sweep.skin_stiffness_n_per_m or [mechanics.skin_stiffness_n_per_m])
     for engine in exp.engines:
         given = exp.timing.timestep_s
         if isinstance(given, dict):
@@ -174,15 +186,13 @@ def skin_problems(exp: Experiment) -> list[tuple[str, str]]:
         if given is None:
             continue
         limit = stable_timestep_s(
-            mechanics.skin_stiffness_n_per_m,
-            mechanics.skin_damping_ratio,
-            min(pad_masses_kg(hand)),
+            stiffness_n_per_m, mechanics.skin_damping_ratio, min(pad_masses_kg(hand))
         )
         if given >= limit:
             problems.append(
                 (
                     "timing.timestep_s",
-                    f"the skin ({mechanics.skin_stiffness_n_per_m:g} N/m) holds only at steps "
+                    f"the skin ({stiffness_n_per_m:g} N/m) holds only at steps "
                     f"below {limit:.3g} s (harness.model.skin); {engine} is given {given:g}",
                 )
             )
@@ -358,28 +368,30 @@ def _pinch(exp: Experiment, engines: list[str]) -> list:
 def _contact_probe(exp: Experiment, engines: list[str]) -> list:
     from suctionbench.harness.trials.contact_probe import ContactProbeTrial
 
-    skin = {}
-    if exp.hand.skin:
-        from suctionbench.harness.model.hand import HandMechanics
-
-        mechanics = HandMechanics.load(**exp.hand.mechanics)
-        skin = {
+    def skin_fields(stiffness_n_per_m: float | None) -> dict:
+        skin = _skin_hand(exp, stiffness_n_per_m)
+        if skin is None:
+            return {}
+        mechanics = skin[1]
+        return {
             "skin_stiffness_n_per_m": mechanics.skin_stiffness_n_per_m,
             "skin_damping_ratio": mechanics.skin_damping_ratio,
         }
+
     return [
         ContactProbeTrial(
             engine=engine,
             surface=surface,
             normal_force_n=force,
             **_suction_fields(exp),
-            timestep_s=trial_timestep_s(exp, engine),
+            timestep_s=trial_timestep_s(exp, engine, stiffness),
             seed=seed,
             solver=solver,
-            **skin,
+            **skin_fields(stiffness),
         )
         for engine in engines
-        for solver, surface, force, seed in itertools.product(
+        for stiffness, solver, surface, force, seed in itertools.product(
+            _skin_stiffnesses(exp),
             _solvers(exp, engine),
             _axis(exp.sweep.surfaces, "plate"),
             _axis(exp.sweep.normal_force_n, exp.timing.normal_force_n),

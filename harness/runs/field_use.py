@@ -109,6 +109,7 @@ FIELD_USE: dict[str, frozenset[str]] = {
             "timing.normal_force_n",
             "sweep.normal_force_n",
             "sweep.surfaces",
+            "sweep.skin_stiffness_n_per_m",
             "sweep.seeds",
         }
         | _SOLVER

@@ -189,6 +189,11 @@ class Sweep(_Strict):
     surfaces: list[Literal["plate", "tube"]] | None = Field(
         default=None, description="contact_probe: what the pad is pressed on"
     )
+    skin_stiffness_n_per_m: list[PositiveFloat] | None = Field(
+        default=None,
+        description="contact_probe with hand.skin: the skin stiffnesses pressed [N/m], each "
+        "in place of hand.mechanics.skin_stiffness_n_per_m (harness.model.skin)",
+    )
     solver: dict[str, dict[str, list[Any]]] | None = Field(
         default=None,
         description="engine -> setting -> values: each engine's trials are the product of its "
@@ -547,6 +552,8 @@ class Experiment(_Strict):
             for mass in self.sweep.rays.mass_kg or []:
                 if not any(math.isclose(mass, m, rel_tol=1e-9) for m in masses):
                     raise ValueError(f"sweep.rays.mass_kg: {mass!r} kg is not a swept mass")
+        if self.sweep.skin_stiffness_n_per_m is not None:
+            self._skin_sweep()
         if self.kind == "pinch_map" and self.engines != ["analytic"]:
             raise ValueError("a pinch_map experiment is analytic: engines must be [analytic]")
         if self.kind in SCORED_PER_ENGINE:
@@ -562,6 +569,24 @@ class Experiment(_Strict):
             raise ValueError(f"{_an(self.kind)} experiment needs at least one condition")
         self._expandable()
         return self
+
+    def _skin_sweep(self) -> None:
+        """A skin-stiffness axis presses a skinned fingertip at each value; the kinds whose
+        metrics pool an engine's trials take one stiffness per experiment."""
+        if self.kind != "contact_probe":
+            raise ValueError(
+                f"sweep.skin_stiffness_n_per_m belongs to a contact_probe experiment: "
+                f"{_an(self.kind)} experiment's metrics pool each engine's trials, so it takes "
+                "one stiffness (hand.mechanics.skin_stiffness_n_per_m); `suctionbench "
+                "skin-study` runs the PVC tube grid at each of several"
+            )
+        if not self.hand.skin:
+            raise ValueError("sweep.skin_stiffness_n_per_m needs hand.skin: true")
+        if "skin_stiffness_n_per_m" in self.hand.mechanics:
+            raise ValueError(
+                "sweep.skin_stiffness_n_per_m replaces hand.mechanics.skin_stiffness_n_per_m: "
+                "give one of them"
+            )
 
     def _expandable(self) -> None:
         """What `harness.runs.experiments.expand` needs of each kind, and the trial bound."""
@@ -588,7 +613,7 @@ class Experiment(_Strict):
             trials *= sweep.gap_m.count()
         for axis in ("mass_kg", "pump_scale", "tilt_deg", "vertex_angle_deg", "materials",
                      "media", "friction_states", "mu", "normal_force_n",
-                     "surfaces"):  # fmt: skip
+                     "surfaces", "skin_stiffness_n_per_m"):  # fmt: skip
             trials *= max(1, len(getattr(sweep, axis) or ()))
         if trials > MAX_TRIALS:
             raise ValueError(
@@ -655,12 +680,16 @@ class Experiment(_Strict):
 
 
 def drop_default_skin(data: dict[str, Any]) -> dict[str, Any]:
-    """An experiment's dump without `hand.skin` when it is off: a hand without the skin keeps
-    the hash and the inputs fingerprint it had before the option existed (its stored trials
-    resume, its baselines compare)."""
+    """An experiment's dump without `hand.skin` when it is off, nor
+    `sweep.skin_stiffness_n_per_m` when unset: an experiment without them keeps the hash and
+    the inputs fingerprint it had before the options existed (its stored trials resume, its
+    baselines compare)."""
     hand = data.get("hand")
     if isinstance(hand, dict) and hand.get("skin") is False:
         hand.pop("skin")
+    sweep = data.get("sweep")
+    if isinstance(sweep, dict) and sweep.get("skin_stiffness_n_per_m") is None:
+        sweep.pop("skin_stiffness_n_per_m", None)
     return data
 
 

@@ -37,10 +37,10 @@ def inputs_fingerprint(experiment: Mapping[str, Any]) -> str:
 
     data = {k: v for k, v in experiment.items() if k not in NOT_INPUTS}
     if isinstance(data.get("hand"), dict):
-        data["hand"] = drop_default_skin({"hand": dict(data["hand"])})["hand"]
-    sweep = dict(data.get("sweep") or {})
-    sweep.pop("seeds", None)
-    data["sweep"] = sweep
+        data["hand"] = dict(data["hand"])
+    data["sweep"] = dict(data.get("sweep") or {})
+    drop_default_skin(data)
+    data["sweep"].pop("seeds", None)
     text = json.dumps(data, sort_keys=True, separators=(",", ":"), default=str)
     return hashlib.sha256(text.encode("utf-8")).hexdigest()[:16]
 

@@ -81,6 +81,7 @@ CHANGES: dict[str, dict[str, Any]] = {
     "sweep.solver": {"sweep": {"solver": {"mujoco": {"iterations": [50]}}}},
     "sweep.normal_force_n": {"sweep": {"normal_force_n": [3.0]}},
     "sweep.surfaces": {"sweep": {"surfaces": ["tube"]}},
+    "sweep.skin_stiffness_n_per_m": {"sweep": {"skin_stiffness_n_per_m": [2e4]}},
 }
 
 # Changes that need a companion change to stay valid, applied to both sides of the comparison.
@@ -91,6 +92,7 @@ COMPANIONS: dict[tuple[str, str], dict[str, Any]] = {
     # the skin runs on the stiff contact only (harness.model.skin)
     ("acquisition", "hand.skin"): {"contact": "stiff"},
     ("contact_probe", "hand.skin"): {"contact": "stiff"},
+    ("contact_probe", "sweep.skin_stiffness_n_per_m"): {"hand": {"skin": True}, "contact": "stiff"},
     ("contact_probe", "hand.mechanics"): {"contact": "stiff", "hand": {"skin": True}},
 }
 # A different change for a kind whose experiment already holds the generic one.

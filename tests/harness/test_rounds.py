@@ -249,7 +249,7 @@ sweep:
 
 
 def test_the_hash_of_an_experiment_without_searches_is_unchanged():
-    """Experiments written before `refine` and `rays` (and the contact options of issue 13)
+    """Experiments written before `refine` and `rays`, the contact options and the skin
     existed keep their hash (and trials)."""
     import hashlib
     import json
@@ -257,7 +257,7 @@ def test_the_hash_of_an_experiment_without_searches_is_unchanged():
     experiment = load_experiment(EXPERIMENTS_DIR / "tilt_5deg.yaml", "ci")
     data = experiment.model_dump(mode="json")
     assert data["sweep"].pop("rays") is None and data["sweep"]["grid"].pop("refine") is None
-    for key in ("solver", "normal_force_n", "surfaces"):
+    for key in ("solver", "normal_force_n", "surfaces", "skin_stiffness_n_per_m"):
         assert data["sweep"].pop(key) is None
     assert data.pop("contact") == "default" and data.pop("rig") == "fixture"
     assert data["hand"].pop("skin") is False

@@ -175,7 +175,7 @@ def test_a_pinch_rig_defaults_to_the_fixture_and_the_hand_is_an_option():
     # tests/harness/test_rounds.py's hash test checks for the acquisition ones)
     assert dump.pop("contact") == "default" and dump["sweep"].pop("rays") is None
     assert dump["hand"].pop("skin") is False
-    for key in ("solver", "normal_force_n", "surfaces"):
+    for key in ("solver", "normal_force_n", "surfaces", "skin_stiffness_n_per_m"):
         assert dump["sweep"].pop(key) is None
     text = json.dumps(dump, sort_keys=True)
     assert fixture.content_hash() == hashlib.sha256(text.encode()).hexdigest()[:16]

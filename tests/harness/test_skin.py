@@ -230,3 +230,74 @@ def test_a_contact_probe_experiment_takes_the_skin(tmp_path, capsys):
     assert main(["validate", str(path)]) == 2
     err = capsys.readouterr().err
     assert "hand.mechanics.preload_nm: has no effect on a contact probe" in err
+
+
+def _probe_experiment(tmp_path, hand, sweep=None):
+    data = yaml.safe_load((EXPERIMENTS_DIR / "contact_compliance.yaml").read_text())
+    data.pop("profiles")
+    data["hand"] = hand
+    data["contact"] = "stiff"
+    data["sweep"].update(sweep or {})
+    path = tmp_path / "probe.yaml"
+    path.write_text(yaml.safe_dump(data))
+    return path
+
+
+def test_a_swept_skin_stiffness_reaches_each_probe_trial_with_the_step_it_holds(tmp_path):
+    path = _probe_experiment(tmp_path, {"skin": True}, {"skin_stiffness_n_per_m": [700.0, 1e5]})
+    exp = load_experiment(path)
+    trials = expand(exp)
+    one = expand(load_experiment(_probe_experiment(tmp_path, {"skin": True})))
+    assert len(trials) == 2 * len(one)
+    steps = {(t.engine, t.skin_stiffness_n_per_m): t.timestep_s for t in trials}
+    # 1 ms at 700 N/m; 0.125 ms at 1e5 N/m (harness.model.skin.skin_timestep_s)
+    assert steps[("mujoco", 700.0)] == pytest.approx(1e-3)
+    assert steps[("mujoco", 1e5)] == pytest.approx(1.25e-4)
+    assert steps[("klampt", 700.0)] == pytest.approx(2.5e-4)
+    assert {t.skin_damping_ratio for t in trials} == {HandMechanics.load().skin_damping_ratio}
+
+
+@pytest.mark.parametrize(
+    ("hand", "sweep", "message"),
+    [
+        (
+            {"skin": False},
+            {"skin_stiffness_n_per_m": [700.0]},
+            "sweep.skin_stiffness_n_per_m needs hand.skin: true",
+        ),
+        (
+            {"skin": True, "mechanics": {"skin_stiffness_n_per_m": 2e4}},
+            {"skin_stiffness_n_per_m": [700.0]},
+            "replaces hand.mechanics.skin_stiffness_n_per_m: give one of them",
+        ),
+        ({"skin": True}, {"skin_stiffness_n_per_m": [0.0]}, "skin_stiffness_n_per_m"),
+    ],
+)
+def test_a_skin_sweep_it_cannot_run_is_one_line_and_exit_2(hand, sweep, message, tmp_path, capsys):
+    path = _probe_experiment(tmp_path, hand, sweep)
+    assert main(["validate", str(path)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith(f"{path}:")
+    assert message in err[0]
+
+
+def test_a_grid_experiment_takes_one_skin_stiffness_and_names_the_study(tmp_path, capsys):
+    data = yaml.safe_load(_skin_experiment(tmp_path).read_text())
+    data["sweep"]["skin_stiffness_n_per_m"] = [700.0, 1e5]
+    path = tmp_path / "grid.yaml"
+    path.write_text(yaml.safe_dump(data))
+    assert main(["validate", str(path)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1
+    assert "belongs to a contact_probe experiment" in err[0]
+    assert "suctionbench skin-study" in err[0]
+
+
+def test_a_probe_with_the_skin_stiffness_swept_at_a_step_too_long_is_refused(tmp_path, capsys):
+    path = _probe_experiment(tmp_path, {"skin": True}, {"skin_stiffness_n_per_m": [700.0, 1e5]})
+    data = yaml.safe_load(path.read_text())
+    data["timing"] = {"timestep_s": 5e-4}
+    path.write_text(yaml.safe_dump(data))
+    assert main(["validate", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert "the skin (100000 N/m) holds only at steps below" in err
