@@ -112,14 +112,21 @@ def _skin_hand(exp: Experiment, skin_stiffness_n_per_m: float | None = None):
     `skin_stiffness_n_per_m` when given (a point of `sweep.skin_stiffness_n_per_m`)."""
     if not exp.hand.skin:
         return None
-    from suctionbench.harness.model.hand import HandMechanics
     from suctionbench.harness.model.hand_model import hand_spec
 
     args = {k: str(v) for k, v in exp.hand.args.items()} | {"skin": "true"}
+    return hand_spec(args), _hand_mechanics(exp, skin_stiffness_n_per_m)
+
+
+def _hand_mechanics(exp: Experiment, skin_stiffness_n_per_m: float | None = None):
+    """`hand_description/mechanics.yaml` with the experiment's overrides, the skin's stiffness
+    at `skin_stiffness_n_per_m` when given."""
+    from suctionbench.harness.model.hand import HandMechanics
+
     overrides = dict(exp.hand.mechanics)
     if skin_stiffness_n_per_m is not None:
         overrides["skin_stiffness_n_per_m"] = skin_stiffness_n_per_m
-    return hand_spec(args), HandMechanics.load(**overrides)
+    return HandMechanics.load(**overrides)
 
 
 def _skin_stiffnesses(exp: Experiment) -> list[float | None]:
@@ -368,30 +375,31 @@ def _pinch(exp: Experiment, engines: list[str]) -> list:
 def _contact_probe(exp: Experiment, engines: list[str]) -> list:
     from suctionbench.harness.trials.contact_probe import ContactProbeTrial
 
-    def skin_fields(stiffness_n_per_m: float | None) -> dict:
-        skin = _skin_hand(exp, stiffness_n_per_m)
-        if skin is None:
-            return {}
-        mechanics = skin[1]
-        return {
-            "skin_stiffness_n_per_m": mechanics.skin_stiffness_n_per_m,
-            "skin_damping_ratio": mechanics.skin_damping_ratio,
-        }
-
+    # one hand and one step per stiffness and engine, not per trial (each compiles the hand)
+    skins: dict[float | None, dict[str, float]] = {}
+    for stiffness in _skin_stiffnesses(exp):
+        skins[stiffness] = {}
+        if exp.hand.skin:
+            mechanics = _hand_mechanics(exp, stiffness)
+            skins[stiffness] = {
+                "skin_stiffness_n_per_m": mechanics.skin_stiffness_n_per_m,
+                "skin_damping_ratio": mechanics.skin_damping_ratio,
+            }
+    steps = {(e, k): trial_timestep_s(exp, e, k) for e in engines for k in skins}
     return [
         ContactProbeTrial(
             engine=engine,
             surface=surface,
             normal_force_n=force,
             **_suction_fields(exp),
-            timestep_s=trial_timestep_s(exp, engine, stiffness),
+            timestep_s=steps[engine, stiffness],
             seed=seed,
             solver=solver,
-            **skin_fields(stiffness),
+            **skins[stiffness],
         )
         for engine in engines
         for stiffness, solver, surface, force, seed in itertools.product(
-            _skin_stiffnesses(exp),
+            skins,
             _solvers(exp, engine),
             _axis(exp.sweep.surfaces, "plate"),
             _axis(exp.sweep.normal_force_n, exp.timing.normal_force_n),
