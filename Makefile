@@ -25,8 +25,10 @@ $(STAMP): pyproject.toml
 lint: setup
 	$(BIN)/ruff check .
 
+# The suite in one worker process per core (at most 8): a test file stays in one worker
+# (--dist loadfile), so its module fixtures are built once.
 test: setup lint
-	$(BIN)/pytest -q
+	$(BIN)/pytest -q -n auto --maxprocesses 8 --dist loadfile
 
 reproduce: setup
 	$(BIN)/suctionbench reproduce --profile quick
