@@ -8,10 +8,14 @@ the tendon and the measurement intervals are stated in seconds, so they mean the
 either step), and reports per engine, on the trials both steps ran (same condition and
 position; a ray's bisection may sample other radii), how many differ in success and in
 outcome, and the trials' summed wall time at each step. `--timestep-s` compares one step for
-every engine instead of each engine's default.
+every engine instead of each engine's default. `--skin` runs both with the orifice's skin
+(`hand: {skin: true}`, `contact: stiff`, docs/skin.md), each engine from the step its trials
+take with the skin (`harness.runs.experiments.trial_timestep_s`: the default's, shortened to
+what the skin holds).
 
     .venv/bin/python bench/timestep_convergence.py [--engines mujoco,pybullet,dart,klampt]
-        [--timestep-s 0.001] [--experiment pvc_tube_grid] [--workers N] [--out DIR] [--json]
+        [--timestep-s 0.001] [--skin] [--experiment pvc_tube_grid] [--workers N] [--out DIR]
+        [--json]
 
 Runs resume from `--out` (default `results/runs/bench-timestep`); the four engines took 8 min
 24 s (976 CPU-s) on 2 cores, Intel Xeon, 2026-12-15, most of it DART and Klamp't. The engines
@@ -30,46 +34,89 @@ from pathlib import Path
 from variant_runs import ROOT, flips, run_ci, variant_file
 
 from suctionbench.adapters import ENGINES
-from suctionbench.harness.trials.timestep import default_timestep_s
+from suctionbench.harness.runs.experiments import trial_timestep_s
+from suctionbench.harness.runs.schema import load_experiment
 
 
-def _tag(steps_s: dict[str, float]) -> str:
-    """`dt_` and each engine with its step, e.g. ``dt_klampt250us_mujoco1000us``: the name of a
-    variant's YAML and of its run directory."""
-    return "dt_" + "_".join(f"{e}{steps_s[e] * 1e6:.0f}us" for e in sorted(steps_s))
+def _tag(steps_s: dict[str, float], skin: bool = False) -> str:
+    """`dt_` and each engine with its step, e.g. ``dt_klampt250us_mujoco1000us``
+    (``skin_dt_...`` with the skin): the name of a variant's YAML and of its run directory."""
+    tag = "dt_" + "_".join(f"{e}{steps_s[e] * 1e6:.0f}us" for e in sorted(steps_s))
+    return "skin_" + tag if skin else tag
 
 
-def experiment_file(name: str, steps_s: dict[str, float], out: Path) -> Path:
-    """A copy of the shipped experiment whose engines step at `steps_s` (engine -> step)."""
+def _skinned(doc: dict) -> None:
+    """The orifice's skin on, and the engines' own contacts stiff under it (docs/skin.md)."""
+    doc.setdefault("hand", {})["skin"] = True
+    doc["contact"] = "stiff"
 
-    def step(doc: dict) -> None:
+
+def experiment_file(name: str, steps_s: dict[str, float], out: Path, skin: bool = False) -> Path:
+    """A copy of the shipped experiment whose engines step at `steps_s` (engine -> step),
+    with the skin when `skin`."""
+
+    def edit(doc: dict) -> None:
+        if skin:
+            _skinned(doc)
         doc.setdefault("timing", {})["timestep_s"] = dict(steps_s)
 
-    return variant_file(name, _tag(steps_s), step, out)
+    return variant_file(name, _tag(steps_s, skin), edit, out)
 
 
-def run(name: str, steps_s: dict[str, float], workers: int, out: Path):
+def default_steps_s(name: str, engines: list[str], out: Path, skin: bool) -> dict[str, float]:
+    """The step each engine's trials of the experiment take when the YAML states none (with
+    the skin: shortened to what it holds)."""
+    path = variant_file(
+        name, "skin" if skin else "shipped", _skinned if skin else (lambda d: None), out
+    )
+    experiment = load_experiment(path, "ci")
+    return {engine: trial_timestep_s(experiment, engine) for engine in engines}
+
+
+def run(name: str, steps_s: dict[str, float], workers: int, out: Path, skin: bool = False):
     """The experiment's trials at `steps_s` (simulated, or resumed from `out`)."""
     engines = list(steps_s)
     shown = ", ".join(f"{engine} {steps_s[engine] * 1e3:g} ms" for engine in engines)
-    print(f"{name} at {shown}", file=sys.stderr, flush=True)
-    run_dir = out / _tag(steps_s) / name
-    return run_ci(experiment_file(name, steps_s, out), engines, workers, run_dir)
+    print(f"{name}{' with the skin' if skin else ''} at {shown}", file=sys.stderr, flush=True)
+    run_dir = out / _tag(steps_s, skin) / name
+    return run_ci(experiment_file(name, steps_s, out, skin), engines, workers, run_dir)
+
+
+def markdown_table(result: dict) -> str:
+    """The `--json` result as the Markdown table docs/skin.md shows (one row per engine)."""
+    lines = [
+        "| engine | step (ms) | trials | in both runs | success flips | outcome flips | "
+        "wall time (s) | at half step (s) |",
+        "|---|---|---|---|---|---|---|---|",
+    ]
+    for r in result["results"]:
+        share = 100.0 * r["outcome_flips"] / r["common_trials"] if r["common_trials"] else 0.0
+        lines.append(
+            f"| {r['engine']} | {r['timestep_s'] * 1e3:g} | {r['trials']} | "
+            f"{r['common_trials']} | {r['success_flips']} | {r['outcome_flips']} ({share:.1f} %) | "
+            f"{r['wall_time_s']:.0f} | {r['wall_time_half_step_s']:.0f} |"
+        )
+    return "\n".join(lines)
 
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--engines", default=",".join(ENGINES))
     parser.add_argument("--timestep-s", type=float, default=None)
+    parser.add_argument("--skin", action="store_true", help="with the orifice's skin")
     parser.add_argument("--experiment", default="pvc_tube_grid")
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--out", type=Path, default=ROOT / "results/runs/bench-timestep")
     parser.add_argument("--json", action="store_true")
     args = parser.parse_args()
     engines = args.engines.split(",")
-    steps_s = {e: args.timestep_s or default_timestep_s(e) for e in engines}
-    full = run(args.experiment, steps_s, args.workers, args.out)
-    half = run(args.experiment, {e: dt / 2 for e, dt in steps_s.items()}, args.workers, args.out)
+    if args.timestep_s:
+        steps_s = {e: args.timestep_s for e in engines}
+    else:
+        steps_s = default_steps_s(args.experiment, engines, args.out, args.skin)
+    full = run(args.experiment, steps_s, args.workers, args.out, args.skin)
+    half_steps_s = {e: dt / 2 for e, dt in steps_s.items()}
+    half = run(args.experiment, half_steps_s, args.workers, args.out, args.skin)
     rows = []
     for engine in engines:
         a, b = full[full["engine"] == engine], half[half["engine"] == engine]
@@ -87,9 +134,10 @@ def main() -> int:
             }
         )
     if args.json:
-        print(json.dumps({"experiment": args.experiment, "results": rows}))
+        print(json.dumps({"experiment": args.experiment, "skin": args.skin, "results": rows}))
         return 0
-    print(f"{args.experiment}, CI profile: each engine's step against half of it")
+    skin = ", with the skin" if args.skin else ""
+    print(f"{args.experiment}, CI profile{skin}: each engine's step against half of it")
     print(
         f"{'engine':10s} {'step (ms)':>9s} {'common':>7s} {'success flips':>14s} "
         f"{'outcome flips':>14s} {'wall time (s)':>14s} {'at half step':>13s}"
