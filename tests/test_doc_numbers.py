@@ -72,3 +72,12 @@ def test_the_skin_tables_are_the_committed_measurement():
     off = [r for r in probe if abs(r["resting_gap_mm"]) > 0.011]
     assert {(r["engine"], r["surface"]) for r in off} == {("klampt", "tube")}  # its facets
     assert all(abs(r["resting_gap_mm"] - 0.0579) < 5e-4 for r in off)
+
+
+@pytest.mark.parametrize("profile", ["ci", "paper"])
+def test_the_start_overlap_tables_are_the_committed_survey(profile):
+    result = json.loads((BENCH_RESULTS / f"start_overlap_{profile}.json").read_text("utf-8"))
+    table = _table_after(f"<!-- generated from results/bench/start_overlap_{profile}.json")
+    assert table == _bench("start_overlap").markdown_table(result["experiments"])
+    pvc = next(e for e in result["experiments"] if e["experiment"] == "pvc_tube_grid")
+    assert set(pvc["engines"]) == {"mujoco", "pybullet", "dart"}
