@@ -23,6 +23,7 @@ from suctionbench.harness.model.finger_water import FingerWater
 from suctionbench.harness.model.geometry import make_body, quat_about_x, quat_to_matrix
 from suctionbench.harness.model.hand import HandMechanics, TendonHand
 from suctionbench.harness.model.hand_model import FINGERS, hand_spec
+from suctionbench.harness.model.placement import start_penetration_m
 from suctionbench.harness.model.scene import PairFriction, Scene
 from suctionbench.harness.model.skin import Skin
 from suctionbench.harness.model.water import WaterForces
@@ -43,6 +44,7 @@ from suctionbench.harness.trials.stepping import (
     RESUME,
     EndIn,
     Resume,
+    Stepped,
     Stop,
     diverged_at,
     run_steps,
@@ -72,13 +74,20 @@ class ObjectParams:
         """The dimensions as a dict."""
         return {k: (list(v) if isinstance(v, tuple) else v) for k, v in self.dims}
 
-    def half_width_m(self) -> float:
-        """Extent of the object along y from its centre when placed (touching the palm)."""
+    def half_width_m(self, tilt_deg: float = 0.0) -> float:
+        """Extent of the object along y from its centre when placed (touching the palm), with
+        its axis (body z) tilted `tilt_deg` about x towards the palm (Sec. IV-D's 5 degrees):
+        a tilted tube touches the palm with the rim of one end, r cos(tilt) + (L / 2) sin(tilt)
+        from its centre, not with its side."""
         d = self.dims_dict()
-        if self.shape in ("cylinder", "sphere"):
+        tilt = math.radians(tilt_deg)
+        across, along = abs(math.cos(tilt)), abs(math.sin(tilt))
+        if self.shape == "sphere":
             return d["radius_m"]
+        if self.shape == "cylinder":
+            return d["radius_m"] * across + 0.5 * d["length_m"] * along
         if self.shape == "box":
-            return d["half_extents_m"][1]
+            return d["half_extents_m"][1] * across + d["half_extents_m"][2] * along
         raise ValueError(f"acquisition trials take cylinder, sphere or box, not {self.shape!r}")
 
 
@@ -147,6 +156,7 @@ class TrialResult:
     peak_fingertip_speed_time_s: float = math.nan
     max_tension_n: float = math.nan
     settled_at_s: float = math.nan
+    start_penetration_m: float = 0.0
     message: str = ""
 
     def to_dict(self) -> dict[str, Any]:
@@ -158,7 +168,7 @@ def build_scene(trial: AcquisitionTrial) -> tuple[Scene, Any]:
     """The scene of an acquisition trial and the hand description."""
     hand = hand_spec(dict(trial.hand_args))
     obj = trial.object
-    centre = perturbed((trial.x_m, obj.half_width_m() + trial.y_m, 0.0), trial)
+    centre = perturbed((trial.x_m, obj.half_width_m(trial.tilt_deg) + trial.y_m, 0.0), trial)
     body = make_body(
         "object",
         obj.shape,
@@ -401,9 +411,47 @@ def _recorded(hooks: HarnessHooks, recorder):
     return before
 
 
+def start_penetration(trial: AcquisitionTrial) -> tuple[float, str | None]:
+    """How deep [m] the trial's object starts inside the open hand, and in which link
+    (`harness.model.placement`; 0.0 and None when it starts clear)."""
+    scene, hand = build_scene(trial)
+    body = scene.body("object")
+    q_open = dict(zip(hand.joint_names, hand.open_pose(), strict=True))
+    return start_penetration_m(
+        hand.urdf_path, q_open, body.shape, dict(body.dims), body.position_m, body.quat_wxyz
+    )
+
+
+def _not_a_start(trial: AcquisitionTrial, depth_m: float, link: str, wall_start: float):
+    """The result of a trial whose object starts inside the open hand: `starts_inside_hand`,
+    decided before any step (`harness.model.placement`), the same in every engine."""
+    adapter, hooks = prepare(trial)  # for the engine's version and settings; nothing steps
+    columns = Stepped(last_step=-1, dt_s=trial.timestep_s).columns(adapter, wall_start)
+    columns["message"] = f"starts {depth_m * 1e3:.2f} mm inside {link}"
+    start = hooks.scene.body("object").position_m
+    return TrialResult(
+        outcome="starts_inside_hand",
+        success=False,
+        final_position_m=[float(x) for x in start],
+        finger_contacts={finger: 0 for finger in FINGERS},
+        palm_contact=False,
+        final_palm_gap_m=math.nan,
+        final_angular_speed_rads=0.0,
+        peak_suction_n=0.0,
+        peak_drag_n=0.0,
+        max_tension_n=hooks.tendon.max_tension_n,
+        start_penetration_m=depth_m,
+        **columns,
+    )
+
+
 def run_acquisition(trial: AcquisitionTrial, recorder=None) -> TrialResult:
-    """Run one acquisition trial; never raises for a simulation that blows up."""
+    """Run one acquisition trial; never raises for a simulation that blows up. A trial whose
+    object starts inside the open hand is not run (`starts_inside_hand`)."""
     wall_start = time.perf_counter()
+    depth_m, link = start_penetration(trial)
+    if link is not None:
+        return _not_a_start(trial, depth_m, link, wall_start)
     adapter, hooks = prepare(trial)
     dt = trial.timestep_s
     n_steps = int(round((trial.close_time_s + trial.hold_time_s) / dt))

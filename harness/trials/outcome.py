@@ -24,6 +24,10 @@ So, at the end of the hold (`classify`, checked in this order):
     pushed_away       the fingers touched the object but it is not held;
     missed            no finger ever touched the object.
 
+A trial whose object starts inside the open hand (`harness.model.placement`: overlapping a
+finger or the palm) is no "possible starting location" and is not run: `starts_inside_hand`,
+decided before the first step, the same in every engine.
+
 Success (the grasp region of Figs. 7-11) is `power_grasp` or `two_finger_grasp`.
 """
 
@@ -35,7 +39,8 @@ from functools import lru_cache
 import numpy as np
 
 OUTCOMES = (
-    "power_grasp", "two_finger_grasp", "pinch", "unsettled", "pushed_away", "missed", "diverged"
+    "power_grasp", "two_finger_grasp", "pinch", "unsettled", "pushed_away", "missed", "diverged",
+    "starts_inside_hand",
 )
 SUCCESS = frozenset({"power_grasp", "two_finger_grasp"})
 

@@ -43,9 +43,43 @@ def test_tubes_on_the_palm_beside_it_start_inside_the_open_fingers(open_hand):
         assert link.startswith("right_")
 
 
-def test_a_tube_tilted_5_degrees_touching_the_palm_dips_into_it(open_hand):
+def test_a_tube_tilted_5_degrees_with_its_centre_a_radius_off_the_palm_dips_into_it(open_hand):
     depth, link = _depth(open_hand, 0.0, 0.0, tilt_deg=5.0)
     assert link == "palm"
     # its end sits (L/2) sin 5 deg - r (1 - cos 5 deg) = 4.27 mm below the centre's level;
     # the palm's face ends before the tube's end, so the overlap is less
     assert 3.0e-3 < depth < 4.27e-3
+
+
+def test_a_trial_starting_inside_the_fingers_is_not_run_in_any_engine():
+    from suctionbench.harness.trials.acquisition import AcquisitionTrial, run_acquisition
+
+    for engine in ("mujoco", "pybullet", "dart", "klampt"):
+        result = run_acquisition(AcquisitionTrial(engine=engine, condition="drag", x_m=0.08))
+        assert result.outcome == "starts_inside_hand" and not result.success
+        assert result.steps == 0
+        assert result.start_penetration_m * 1e3 == pytest.approx(14.25, abs=0.01)
+        assert result.message.startswith("starts 14.25 mm inside right_")
+
+
+def test_a_trial_starting_clear_records_no_penetration_and_runs():
+    from suctionbench.harness.trials.acquisition import AcquisitionTrial, run_acquisition
+
+    result = run_acquisition(AcquisitionTrial(engine="mujoco", condition="drag", y_m=0.04))
+    assert result.start_penetration_m == 0.0 and result.steps > 0
+
+
+def test_a_tilted_tube_is_placed_touching_the_palm_with_the_rim_of_its_end():
+    from suctionbench.harness.trials.acquisition import AcquisitionTrial, build_scene
+
+    scene, _ = build_scene(AcquisitionTrial(engine="mujoco", tilt_deg=5.0))
+    tilt = math.radians(5.0)
+    expected_y_m = 0.024 * math.cos(tilt) + 0.05 * math.sin(tilt)  # 28.27 mm
+    assert scene.body("object").position_m[1] == pytest.approx(expected_y_m, abs=1e-12)
+    hand = hand_spec({})
+    q_open = dict(zip(hand.joint_names, hand.open_pose(), strict=True))
+    body = scene.body("object")
+    depth, link = start_penetration_m(
+        hand.urdf_path, q_open, body.shape, dict(body.dims), body.position_m, body.quat_wxyz
+    )
+    assert (depth, link) == (0.0, None)
