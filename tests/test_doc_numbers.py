@@ -81,3 +81,17 @@ def test_the_start_overlap_tables_are_the_committed_survey(profile):
     assert table == _bench("start_overlap").markdown_table(result["experiments"])
     pvc = next(e for e in result["experiments"] if e["experiment"] == "pvc_tube_grid")
     assert set(pvc["engines"]) == {"mujoco", "pybullet", "dart"}
+
+
+def test_the_skin_timestep_halving_table_is_the_committed_measurement(monkeypatch):
+    monkeypatch.syspath_prepend(str(REPO_DIR / "bench"))  # the bench imports variant_runs
+    doc = (REPO_DIR / "docs" / "skin.md").read_text(encoding="utf-8")
+    marker = "<!-- generated from results/bench/timestep_convergence_skin.json"
+    path = BENCH_RESULTS / "timestep_convergence_skin.json"
+    data = json.loads(path.read_text(encoding="utf-8"))
+    lines = doc[doc.index(marker) :].splitlines()[1:]
+    start = next(i for i, line in enumerate(lines) if line.startswith("|"))
+    end = next((i for i in range(start, len(lines)) if not lines[i].startswith("|")), len(lines))
+    assert "\n".join(lines[start:end]) == _bench("timestep_convergence").markdown_table(data)
+    assert data["skin"] is True
+    assert {r["engine"] for r in data["results"]} == {"mujoco", "pybullet", "dart", "klampt"}
