@@ -194,3 +194,20 @@ def test_a_time_log_gives_the_elapsed_and_cpu_seconds(tmp_path):
     assert module.parse_time_log(log) == (3312.67, 6298.0)
     hours = log.replace("55:12.67", "1:02:03")
     assert module.parse_time_log(hours)[0] == 3723.0
+
+
+def test_the_share_of_successes_starting_inside_the_hand_is_the_committed_survey():
+    survey = json.loads(
+        (REPO_DIR / "results" / "bench" / "start_overlap_paper.json").read_text(encoding="utf-8")
+    )
+    pvc = next(e for e in survey["experiments"] if e["experiment"] == "pvc_tube_grid")["engines"]
+    share = {
+        engine: round(100 * r["successes_starting_inside"] / r["successes"])
+        for engine, r in pvc.items()
+    }
+    text = " ".join(README.split())
+    expected = (
+        f"{share['dart']} % of DART's successful PVC trials, {share['mujoco']} % of MuJoCo's "
+        f"and {share['pybullet']} % of PyBullet's start there"
+    )
+    assert expected in text
