@@ -44,6 +44,7 @@ _OUTCOME_COLORS = (
     ("pushed_away", "#bdbdbd"),
     ("missed", "#f2f2f2"),
     ("diverged", "#000000"),
+    ("starts_inside_hand", "#7b5aa6"),  # not a start: the object overlaps the open hand
     ("error", "#c51bc5"),
     ("inferred_inside", "#9dbbe6"),  # not sampled by a search: inside its sampled neighbours
     ("inferred_outside", "#fbfbfb"),
@@ -90,8 +91,9 @@ def _draw_outcomes(ax, rows: pd.DataFrame, mirror: bool, step: tuple[float, floa
 
 
 _LEGEND = (
-    "blue power, red two-finger, orange pinch, brown unsettled, grey pushed, white missed;\n"
-    "light blue / near-white: not sampled by the search, inside / outside its neighbours"
+    "blue power, red two-finger, orange pinch, brown unsettled, grey pushed, white missed,\n"
+    "purple starts inside the open hand; light blue / near-white: not sampled by the search,\n"
+    "inside / outside its neighbours"
 )
 
 
@@ -193,7 +195,7 @@ def draw_regions(
         f"{title}{rays}\n{_LEGEND}\nsuction gain: {paper}{gains}",
         fontsize=8,
     )
-    fig.subplots_adjust(top=1.0 - 1.3 / fig.get_figheight(), hspace=0.6)
+    fig.subplots_adjust(top=1.0 - 1.45 / fig.get_figheight(), hspace=0.6)
     return fig, ""
 
 
