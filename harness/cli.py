@@ -371,15 +371,55 @@ def _stiffnesses_arg(text: str) -> list[float]:
     return values
 
 
-def _cmd_skin_study(args) -> int:
-    from suctionbench.harness.skin_study import run_study
+def _grid_step_arg(text: str) -> tuple[str, float]:
+    engine, sep, value = text.partition("=")
+    if not sep or engine.strip() not in ENGINES:
+        raise argparse.ArgumentTypeError(
+            f"takes ENGINE=METRES with ENGINE one of {', '.join(ENGINES)}, got {text!r}"
+        )
+    try:
+        step = float(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a step in metres: {value!r}") from None
+    if not (step > 0.0 and math.isfinite(step)):
+        raise argparse.ArgumentTypeError(f"takes a positive step in metres, got {value!r}")
+    return engine.strip(), step
 
+
+def _cmd_skin_study(args) -> int:
+    from pydantic import ValidationError
+
+    from suctionbench.harness.paths import EXPERIMENTS_DIR
+    from suctionbench.harness.runs.experiments import trial_timestep_s
+    from suctionbench.harness.runs.schema import load_experiment
+    from suctionbench.harness.skin_study import GRID, run_study, with_grid_step, with_skin
+
+    steps = dict(args.grid_step or [])
+    engines = args.engines or list(ENGINES)
+    missing = sorted(set(steps) - set(engines))
+    if missing:
+        raise BadInput(f"--grid-step: {', '.join(missing)} is not among --engines")
+    base = load_experiment(EXPERIMENTS_DIR / f"{GRID}.yaml", args.profile)
+    for stiffness in args.stiffnesses:
+        try:
+            skinned = with_skin(base, stiffness)
+            for engine in engines:
+                trial_timestep_s(skinned, engine)
+        except ValueError as exc:
+            raise BadInput(f"--stiffnesses {stiffness:g}: {exc}") from None
+    for engine, step in steps.items():
+        try:
+            with_grid_step(base, step)
+        except ValidationError as exc:
+            first = exc.errors()[0]["msg"].removeprefix("Value error, ")
+            raise BadInput(f"--grid-step {engine}={step:g}: {first}") from None
     out = Path(args.out) if args.out else Path("results/runs") / f"skin-study-{args.profile}"
     _usable_out_dir(out)
     try:
         return run_study(
-            profile=args.profile, stiffnesses=args.stiffnesses, out=out, **_execution(args)
-        )
+            profile=args.profile, stiffnesses=args.stiffnesses, out=out, grid_steps_m=steps,
+            **_execution(args),
+        )  # fmt: skip
     except OSError as exc:
         raise _stopped_writing(out, exc) from None
 
@@ -610,6 +650,15 @@ def build_parser() -> argparse.ArgumentParser:
         default=list(STIFFNESSES_N_PER_M),
         metavar="K1,K2,...",
         help="skin stiffnesses [N/m]",
+    )
+    skin.add_argument(
+        "--grid-step",
+        type=_grid_step_arg,
+        action="append",
+        metavar="ENGINE=METRES",
+        help="an engine's own grid step, e.g. klampt=0.01 to search Klamp't's regions to 1 cm "
+        "where the paper profile goes to 5 mm (its trials cost several times the others'); "
+        "repeatable; the report names every engine's step",
     )
     skin.set_defaults(func=_cmd_skin_study)
     return parser

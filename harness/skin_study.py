@@ -5,7 +5,9 @@ Runs the PVC tube grid (Sec. IV-A, Figs. 6-7) once per skin stiffness (`hand.ski
 into its own run directory under ``--out`` and resuming as `reproduce` does; then writes
 ``skin_report.md`` with the table of gains, the engines' spread at each stiffness, where each
 engine reaches the paper's 34 %, and the figure ``figures/skin_gain_vs_stiffness.png``.
-``study.json`` names the runs. A skin's trials run at the step it holds
+``study.json`` names the runs. An engine given its own grid step (`grid_steps_m`, e.g. Klamp't
+at 1 cm where the paper profile searches to 5 mm, for its cost) runs in runs of its own, and
+the report names the step of every engine. A skin's trials run at the step it holds
 (`harness.model.skin.skin_timestep_s`: 1 ms at 700 N/m, 0.125 ms at 1e5 N/m), so the stiff
 end costs several times the soft one.
 """
@@ -53,8 +55,34 @@ def with_skin(experiment: Experiment, stiffness_n_per_m: float | None) -> Experi
     return Experiment.model_validate({**data, "hand": hand, "contact": "stiff"})
 
 
+def with_grid_step(experiment: Experiment, step_m: float) -> Experiment:
+    """The experiment with its PVC grid sampled (or, with `refine`, searched) down to `step_m`."""
+    data = experiment.model_dump()
+    grid = dict(data["sweep"]["grid"])
+    grid["x_m"] = {**grid["x_m"], "step": float(step_m)}
+    grid["y_m"] = {**grid["y_m"], "step": float(step_m)}
+    data["sweep"] = {**data["sweep"], "grid": grid}
+    return Experiment.model_validate(data)
+
+
+def grid_step_m(experiment: Experiment) -> float:
+    """The step of the experiment's grid [m] (its final step when it searches)."""
+    return float(experiment.sweep.grid.x_m.step)
+
+
 def _settings(stiffnesses) -> list[float | None]:
     return [*sorted(float(k) for k in stiffnesses), None]
+
+
+def _engine_groups(engines, grid_steps_m: dict[str, float]) -> list[tuple[float | None, list]]:
+    """(grid step or None for the profile's, engines) groups, the profile's first."""
+    unknown = sorted(set(grid_steps_m) - set(engines))
+    if unknown:
+        raise ValueError(f"grid step for {', '.join(unknown)}, not among the engines run")
+    groups = [(None, [e for e in engines if e not in grid_steps_m])]
+    for step in sorted(set(grid_steps_m.values())):
+        groups.append((step, [e for e in engines if grid_steps_m.get(e) == step]))
+    return [(step, group) for step, group in groups if group]
 
 
 def run_study(
@@ -65,36 +93,47 @@ def run_study(
     workers=None,
     executor="local",
     scheduler=None,
+    grid_steps_m: dict[str, float] | None = None,
 ) -> int:
     """Run the PVC grid per skin setting, then the report.
+
+    Args:
+        grid_steps_m: engine -> its own grid step [m] (`with_grid_step`); the others run at
+            the profile's.
 
     Returns:
         0 when every run finished (the report is written either way), 3 when one did not.
     """
     out_dir = Path(out) if out else Path("results/runs") / f"skin-study-{profile}"
+    grid_steps_m = {e: float(v) for e, v in (grid_steps_m or {}).items()}
+    groups = _engine_groups(list(engines), grid_steps_m)
+    base = load_experiment(EXPERIMENTS_DIR / f"{GRID}.yaml", profile)
+    bases = {step: base if step is None else with_grid_step(base, step) for step, _ in groups}
     out_dir.mkdir(parents=True, exist_ok=True)
     start = time.perf_counter()
-    base = load_experiment(EXPERIMENTS_DIR / f"{GRID}.yaml", profile)
-    runs: dict[str, str] = {}
+    runs: dict[str, list[str]] = {}
     failed = False
     for stiffness in _settings(stiffnesses):
         setting = finding.setting_name(stiffness)
-        sub = f"{GRID}-{setting}"
-        began = time.perf_counter()
-        print(f"[{sub}] {base.paper}", file=sys.stderr)
-        table = run_experiment(
-            with_skin(base, stiffness), out_dir / sub, engines=engines, workers=workers,
-            executor=executor, scheduler=scheduler, profile=profile,
-        )  # fmt: skip
-        failed |= table is None
-        print(f"[{sub}] {time.perf_counter() - began:.0f} s", file=sys.stderr)
-        runs[setting] = sub
+        runs[setting] = []
+        for step, group in groups:
+            sub = f"{GRID}-{setting}" + ("" if step is None else f"-grid{step * 1e3:g}mm")
+            began = time.perf_counter()
+            print(f"[{sub}] {base.paper}; {', '.join(group)}", file=sys.stderr)
+            table = run_experiment(
+                with_skin(bases[step], stiffness), out_dir / sub, engines=group,
+                workers=workers, executor=executor, scheduler=scheduler, profile=profile,
+            )  # fmt: skip
+            failed |= table is None
+            print(f"[{sub}] {time.perf_counter() - began:.0f} s", file=sys.stderr)
+            runs[setting].append(sub)
     index = {
         "schema_version": SCHEMA_VERSION,
         "kind": "skin_study",
         "profile": profile,
         "engines": list(engines),
         "stiffnesses_n_per_m": sorted(float(k) for k in stiffnesses),
+        "grid_steps_m": {e: grid_steps_m.get(e, grid_step_m(base)) for e in engines},
         "runs": runs,
     }
     text = json.dumps(index, indent=2) + "\n"
@@ -109,15 +148,18 @@ def study_rows(out_dir: Path) -> pd.DataFrame:
     """`finding.COLUMNS`, one row per engine x setting the study's runs have scored."""
     index = json.loads((Path(out_dir) / "study.json").read_text(encoding="utf-8"))
     rows = []
-    for setting, sub in index["runs"].items():
-        path = Path(out_dir) / sub
-        if not (path / "run.json").is_file():
-            continue
-        data = load_run(path).experiments.get(GRID)
-        if data is None:
-            continue
-        stiffness = None if setting == finding.RIGID else float(setting.split("-", 1)[1])
-        rows += finding.gains_of(setting, stiffness, data.table, dict(data.params))
+    for setting, subs in index["runs"].items():
+        for sub in [subs] if isinstance(subs, str) else subs:
+            path = Path(out_dir) / sub
+            if not (path / "run.json").is_file():
+                continue
+            data = load_run(path).experiments.get(GRID)
+            if data is None:
+                continue
+            stiffness = None if setting == finding.RIGID else float(setting.split("-", 1)[1])
+            info = json.loads((path / "run.json").read_text(encoding="utf-8"))
+            step = float(info["metadata"]["experiment"]["sweep"]["grid"]["x_m"]["step"])
+            rows += finding.gains_of(setting, stiffness, data.table, dict(data.params), step)
     return pd.DataFrame(rows, columns=list(finding.COLUMNS))
 
 

@@ -3,9 +3,11 @@ the skin, on stiff contact, and the report's numbers computed from its runs."""
 
 from __future__ import annotations
 
+import json
 import math
 
 import pandas as pd
+import pytest
 
 from suctionbench.harness import skin_study
 from suctionbench.harness.paths import EXPERIMENTS_DIR
@@ -90,3 +92,55 @@ def test_a_small_study_runs_resumes_and_reports(tmp_path, monkeypatch):
     trials = pd.read_parquet(out / "pvc_tube_grid-skin-7900" / "trials.parquet")
     assert set(trials["timestep_s"]) == {5e-4}
     assert skin_study.run_study("ci", ["mujoco"], [7900.0], out=out, workers=1) == 0  # resumes
+
+
+def test_an_engine_with_its_own_grid_step_runs_apart_and_the_report_names_it(
+    tmp_path, monkeypatch
+):
+    data = load_experiment(EXPERIMENTS_DIR / "pvc_tube_grid.yaml", "ci").model_dump()
+    data["sweep"]["grid"] = {
+        "x_m": {"start": 0.0, "stop": 0.04, "step": 0.04},
+        "y_m": {"start": 0.04, "stop": 0.04, "step": 0.04},
+        "mirror_x": True,
+    }
+    data["sweep"]["rays"] = None
+    small = Experiment.model_validate(data)
+    monkeypatch.setattr(skin_study, "load_experiment", lambda path, profile: small)
+    out = tmp_path / "study"
+    code = skin_study.run_study(
+        "ci", ["mujoco", "pybullet"], [700.0], out=out, workers=1, grid_steps_m={"pybullet": 0.02}
+    )
+    assert code == 0
+    index = json.loads((out / "study.json").read_text())
+    runs = ["pvc_tube_grid-skin-700", "pvc_tube_grid-skin-700-grid20mm"]
+    assert index["runs"]["skin-700"] == runs
+    assert index["grid_steps_m"] == {"mujoco": 0.04, "pybullet": 0.02}
+    fine = pd.read_parquet(out / "pvc_tube_grid-skin-700-grid20mm" / "trials.parquet")
+    assert set(fine["engine"]) == {"pybullet"} and sorted(set(fine["x_m"])) == [0.0, 0.02, 0.04]
+    coarse = pd.read_parquet(out / "pvc_tube_grid-skin-700" / "trials.parquet")
+    assert set(coarse["engine"]) == {"mujoco"} and sorted(set(coarse["x_m"])) == [0.0, 0.04]
+    rows = skin_study.study_rows(out)
+    steps = {(r.engine, r.setting): r.grid_step_m for r in rows.itertuples()}
+    assert steps[("mujoco", "skin-700")] == 0.04 and steps[("pybullet", "skin-700")] == 0.02
+    report = (out / skin_study.REPORT_FILE).read_text()
+    assert "| mujoco (40 mm grid) |" in report and "| pybullet (20 mm grid) |" in report
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--engines", "mujoco", "--grid-step", "klampt=0.01"], "klampt is not among --engines"),
+        (["--profile", "paper", "--grid-step", "klampt=0.013"], "power of two"),
+        (["--stiffnesses", "1e9"], "needs a step below"),
+    ],
+)
+def test_bad_skin_study_options_are_one_line_and_exit_2_writing_nothing(
+    tmp_path, capsys, args, message
+):
+    from suctionbench.harness.cli import main
+
+    out = tmp_path / "study"
+    assert main(["skin-study", *args, "--out", str(out)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and message in err
+    assert not out.exists()

@@ -23,7 +23,9 @@ RIGID = "rigid"
 """The setting without the skin: the engines' own contacts, stiff (`contact: stiff`)."""
 PAPER_SUCTION_GAIN_PCT = 34.0
 """Sec. IV-A: "suction increases the grasp region area by 34 %"."""
-COLUMNS = ("engine", "setting", "stiffness_n_per_m", "suction_gain_pct", "drag_gain_pct")
+COLUMNS = (
+    "engine", "setting", "stiffness_n_per_m", "suction_gain_pct", "drag_gain_pct", "grid_step_m"
+)
 
 
 def setting_name(stiffness_n_per_m: float | None) -> str:
@@ -32,10 +34,15 @@ def setting_name(stiffness_n_per_m: float | None) -> str:
 
 
 def gains_of(
-    setting: str, stiffness_n_per_m: float | None, table: pd.DataFrame | None, params: Mapping
+    setting: str,
+    stiffness_n_per_m: float | None,
+    table: pd.DataFrame | None,
+    params: Mapping,
+    grid_step_m: float = math.nan,
 ) -> list[dict[str, Any]]:
     """One row per engine of a PVC grid run: its suction and drag gains as the claims score
-    them (`experiment_metrics`; None where a region is cut by the grid's edge)."""
+    them (`experiment_metrics`; None where a region is cut by the grid's edge), and the step
+    its grid was sampled or searched to."""
     if table is None or table.empty:
         return []
     metrics = experiment_metrics("pvc_tube_grid", table, params)
@@ -46,6 +53,7 @@ def gains_of(
             "stiffness_n_per_m": math.inf if stiffness_n_per_m is None else stiffness_n_per_m,
             "suction_gain_pct": m.get("suction_gain_pct"),
             "drag_gain_pct": m.get("drag_gain_pct"),
+            "grid_step_m": grid_step_m,
         }
         for engine, m in sorted(metrics.items())
     ]
@@ -71,6 +79,8 @@ def table_markdown(rows: pd.DataFrame) -> list[str]:
         "|---|" + "---|" * len(settings),
     ]
     for engine, group in rows.groupby("engine", sort=True):
+        steps = sorted({float(v) for v in group["grid_step_m"] if math.isfinite(float(v))})
+        label = engine + "".join(f" ({v * 1e3:g} mm grid)" for v in steps)
         cells = []
         for setting in settings["setting"]:
             hit = group[group["setting"] == setting]
@@ -79,7 +89,7 @@ def table_markdown(rows: pd.DataFrame) -> list[str]:
                 continue
             r = hit.iloc[0]
             cells.append(f"{_fmt(r['suction_gain_pct'])} / {_fmt(r['drag_gain_pct'])}")
-        lines.append(f"| {engine} | " + " | ".join(cells) + " |")
+        lines.append(f"| {label} | " + " | ".join(cells) + " |")
     return lines
 
 
