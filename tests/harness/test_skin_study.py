@@ -72,16 +72,21 @@ def test_the_report_states_the_spread_and_the_crossing_of_34_percent():
     assert table[2] == "| dart | 20.0 / 10.0 | 10.0 / 10.0 | 4.0 / 10.0 |"
 
 
-def test_a_small_study_runs_resumes_and_reports(tmp_path, monkeypatch):
+def _small_grid(monkeypatch, y_start_m: float) -> None:
+    """The study's PVC grid cut to x 0-4 cm (mirrored), y from `y_start_m` to 4 cm, no rays."""
     data = load_experiment(EXPERIMENTS_DIR / "pvc_tube_grid.yaml", "ci").model_dump()
     data["sweep"]["grid"] = {
         "x_m": {"start": 0.0, "stop": 0.04, "step": 0.04},
-        "y_m": {"start": 0.0, "stop": 0.04, "step": 0.04},
+        "y_m": {"start": y_start_m, "stop": 0.04, "step": 0.04},
         "mirror_x": True,
     }
     data["sweep"]["rays"] = None
     small = Experiment.model_validate(data)
     monkeypatch.setattr(skin_study, "load_experiment", lambda path, profile: small)
+
+
+def test_a_small_study_runs_resumes_and_reports(tmp_path, monkeypatch):
+    _small_grid(monkeypatch, y_start_m=0.0)
     out = tmp_path / "study"
     assert skin_study.run_study("ci", ["mujoco"], [7900.0], out=out, workers=1) == 0
     report = (out / skin_study.REPORT_FILE).read_text()
@@ -97,15 +102,7 @@ def test_a_small_study_runs_resumes_and_reports(tmp_path, monkeypatch):
 def test_an_engine_with_its_own_grid_step_runs_apart_and_the_report_names_it(
     tmp_path, monkeypatch
 ):
-    data = load_experiment(EXPERIMENTS_DIR / "pvc_tube_grid.yaml", "ci").model_dump()
-    data["sweep"]["grid"] = {
-        "x_m": {"start": 0.0, "stop": 0.04, "step": 0.04},
-        "y_m": {"start": 0.04, "stop": 0.04, "step": 0.04},
-        "mirror_x": True,
-    }
-    data["sweep"]["rays"] = None
-    small = Experiment.model_validate(data)
-    monkeypatch.setattr(skin_study, "load_experiment", lambda path, profile: small)
+    _small_grid(monkeypatch, y_start_m=0.04)
     out = tmp_path / "study"
     code = skin_study.run_study(
         "ci", ["mujoco", "pybullet"], [700.0], out=out, workers=1, grid_steps_m={"pybullet": 0.02}
