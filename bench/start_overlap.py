@@ -2,7 +2,7 @@
 
 For every acquisition experiment of a run directory (`reproduce --out RUN`), each distinct start
 of its trials (position, tilt, object) is measured against the open hand with
-`harness.model.placement.start_penetration_m` (Pinocchio + coal, the same in every engine).
+`harness.trials.acquisition.start_penetration` (Pinocchio + coal, the same in every engine).
 Prints, per experiment: the starts, those that overlap a finger (with the depth range), and per
 engine the trials that start overlapping and how many of them the run counts as a success (a
 cell of a grasp region that no hand could have been given).
@@ -16,15 +16,16 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
 import sys
 from pathlib import Path
 
 import pandas as pd
 
-from suctionbench.harness.model.geometry import quat_about_x
-from suctionbench.harness.model.hand_model import hand_spec
-from suctionbench.harness.model.placement import start_penetration_m
+from suctionbench.harness.trials.acquisition import (
+    AcquisitionTrial,
+    ObjectParams,
+    start_penetration,
+)
 
 ACQUISITION = ("pvc_tube_grid", "mass_sweep", "pump_sweep", "tilt_5deg")
 START = ["object_shape", "object_radius_m", "object_length_m", "x_m", "y_m", "tilt_deg"]
@@ -41,18 +42,21 @@ def _hand_args(row) -> dict:
 
 
 def penetration_of(row) -> float:
-    """The start's overlap with the open hand [m] (cylinders and spheres lying on the palm)."""
-    hand = hand_spec(_hand_args(row))
+    """The start's overlap with the open hand [m], at the pose the trial places the object
+    (`harness.trials.acquisition.start_penetration`; cylinders and spheres)."""
     radius = float(row["object_radius_m"])
+    dims = (("radius_m", radius),)
     if row["object_shape"] == "cylinder":
-        dims = {"radius_m": radius, "length_m": float(row["object_length_m"])}
-    else:
-        dims = {"radius_m": radius}
-    centre = (float(row["x_m"]), radius + float(row["y_m"]), 0.0)
-    q_open = dict(zip(hand.joint_names, hand.open_pose(), strict=True))
-    quat = quat_about_x(math.radians(float(row["tilt_deg"])))
-    depth, _ = start_penetration_m(hand.urdf_path, q_open, row["object_shape"], dims, centre, quat)
-    return depth
+        dims += (("length_m", float(row["object_length_m"])),)
+    trial = AcquisitionTrial(
+        engine="mujoco",  # the placement is the same in every engine
+        object=ObjectParams(shape=row["object_shape"], dims=dims),
+        x_m=float(row["x_m"]),
+        y_m=float(row["y_m"]),
+        tilt_deg=float(row["tilt_deg"]),
+        hand_args=tuple(sorted(_hand_args(row).items())),
+    )
+    return start_penetration(trial)[0]
 
 
 def survey(run: Path) -> list[dict]:

@@ -23,6 +23,7 @@ from suctionbench.harness.model.finger_water import FingerWater
 from suctionbench.harness.model.geometry import make_body, quat_about_x, quat_to_matrix
 from suctionbench.harness.model.hand import HandMechanics, TendonHand
 from suctionbench.harness.model.hand_model import FINGERS, hand_spec
+from suctionbench.harness.model.placement import start_penetration_m
 from suctionbench.harness.model.scene import PairFriction, Scene
 from suctionbench.harness.model.skin import Skin
 from suctionbench.harness.model.water import WaterForces
@@ -176,6 +177,18 @@ def build_scene(trial: AcquisitionTrial) -> tuple[Scene, Any]:
         friction=(PairFriction("hand", "object", mu),),
     )
     return scene, hand
+
+
+def start_penetration(trial: AcquisitionTrial) -> tuple[float, str | None]:
+    """How deep [m] the trial's object starts inside the open hand, and in which link
+    (`harness.model.placement` at the pose `build_scene` places it; 0.0 and None when it
+    starts clear)."""
+    scene, hand = build_scene(trial)
+    body = scene.body("object")
+    q_open = dict(zip(hand.joint_names, hand.open_pose(), strict=True))
+    return start_penetration_m(
+        hand.urdf_path, q_open, body.shape, dict(body.dims), body.position_m, body.quat_wxyz
+    )
 
 
 def skin_of(hand, trial: AcquisitionTrial) -> Skin | None:
