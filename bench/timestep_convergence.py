@@ -34,6 +34,7 @@ from pathlib import Path
 from variant_runs import ROOT, flips, run_ci, variant_file
 
 from suctionbench.adapters import ENGINES
+from suctionbench.harness.paths import EXPERIMENTS_DIR
 from suctionbench.harness.runs.experiments import trial_timestep_s
 from suctionbench.harness.runs.schema import load_experiment
 
@@ -66,9 +67,7 @@ def experiment_file(name: str, steps_s: dict[str, float], out: Path, skin: bool 
 def default_steps_s(name: str, engines: list[str], out: Path, skin: bool) -> dict[str, float]:
     """The step each engine's trials of the experiment take when the YAML states none (with
     the skin: shortened to what it holds)."""
-    path = variant_file(
-        name, "skin" if skin else "shipped", _skinned if skin else (lambda d: None), out
-    )
+    path = variant_file(name, "skin", _skinned, out) if skin else EXPERIMENTS_DIR / f"{name}.yaml"
     experiment = load_experiment(path, "ci")
     return {engine: trial_timestep_s(experiment, engine) for engine in engines}
 

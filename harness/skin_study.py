@@ -157,8 +157,7 @@ def study_rows(out_dir: Path) -> pd.DataFrame:
             if data is None:
                 continue
             stiffness = None if setting == finding.RIGID else float(setting.split("-", 1)[1])
-            info = json.loads((path / "run.json").read_text(encoding="utf-8"))
-            step = float(info["metadata"]["experiment"]["sweep"]["grid"]["x_m"]["step"])
+            step = float(data.info["metadata"]["experiment"]["sweep"]["grid"]["x_m"]["step"])
             rows += finding.gains_of(setting, stiffness, data.table, dict(data.params), step)
     return pd.DataFrame(rows, columns=list(finding.COLUMNS))
 
