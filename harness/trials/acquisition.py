@@ -188,6 +188,18 @@ def build_scene(trial: AcquisitionTrial) -> tuple[Scene, Any]:
     return scene, hand
 
 
+def start_penetration(trial: AcquisitionTrial) -> tuple[float, str | None]:
+    """How deep [m] the trial's object starts inside the open hand, and in which link
+    (`harness.model.placement` at the pose `build_scene` places it; 0.0 and None when it
+    starts clear)."""
+    scene, hand = build_scene(trial)
+    body = scene.body("object")
+    q_open = dict(zip(hand.joint_names, hand.open_pose(), strict=True))
+    return start_penetration_m(
+        hand.urdf_path, q_open, body.shape, dict(body.dims), body.position_m, body.quat_wxyz
+    )
+
+
 def skin_of(hand, trial: AcquisitionTrial) -> Skin | None:
     """The hand's skin (`harness.model.skin`) under the trial's mechanics; None without one."""
     if not hand.skin_joint_names:
@@ -409,17 +421,6 @@ def _recorded(hooks: HarnessHooks, recorder):
         return inputs
 
     return before
-
-
-def start_penetration(trial: AcquisitionTrial) -> tuple[float, str | None]:
-    """How deep [m] the trial's object starts inside the open hand, and in which link
-    (`harness.model.placement`; 0.0 and None when it starts clear)."""
-    scene, hand = build_scene(trial)
-    body = scene.body("object")
-    q_open = dict(zip(hand.joint_names, hand.open_pose(), strict=True))
-    return start_penetration_m(
-        hand.urdf_path, q_open, body.shape, dict(body.dims), body.position_m, body.quat_wxyz
-    )
 
 
 def _not_a_start(trial: AcquisitionTrial, depth_m: float, link: str, wall_start: float):
