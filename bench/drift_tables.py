@@ -5,9 +5,12 @@
 the committed `results/history/verdicts.csv` and the CI baseline (whose ensemble gives the
 rounding noise, `harness.scoring.history.what_moved`), without running anything:
 
-    .venv/bin/python bench/drift_tables.py [--engines mujoco,pybullet,dart]
+    .venv/bin/python bench/drift_tables.py [--engines mujoco,pybullet,dart] [--until UTC]
 
-An engine with fewer than two versions that ran gets its figure and an empty table.
+`--until` draws them from the rows accepted at or before a time (ISO 8601 UTC, as the
+history's `accepted_utc`): the rows of one sweep, when a baseline accepted later under another
+harness would otherwise stand in for its version. An engine with fewer than two versions that
+ran gets its figure and an empty table.
 """
 
 from __future__ import annotations
@@ -28,8 +31,11 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--engines", default="mujoco")
     parser.add_argument("--out", type=Path, default=OUT_DIR)
+    parser.add_argument("--until", help="only rows accepted at or before this UTC time")
     args = parser.parse_args(argv)
     history = read_history(HISTORY_PATH)
+    if args.until:
+        history = history[history["accepted_utc"] <= args.until]
     baseline = load_baseline(BASELINES_DIR / "ci.json")
     args.out.mkdir(parents=True, exist_ok=True)
     for engine in [e for e in args.engines.split(",") if e]:

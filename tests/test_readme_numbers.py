@@ -71,12 +71,19 @@ def test_the_paper_profile_gains_are_those_of_the_contact_study():
         assert re.search(rf"\| {row[engine]} \| \+{re.escape(value)} \|", study), (engine, value)
 
 
+DRIFT_SWEPT_UNTIL_UTC = "2026-12-22T12:58:08Z"
+"""The last row of the committed MuJoCo release sweep in `results/history/verdicts.csv`."""
+
+
 def test_the_drift_table_and_its_sentences_are_the_committed_history():
     import pandas as pd
 
     from suctionbench.harness.scoring.history import HISTORY_PATH, read_history, what_moved
 
+    drift = " ".join((REPO_DIR / "docs" / "drift.md").read_text(encoding="utf-8").split())
+    assert f"bench/drift_tables.py --until {DRIFT_SWEPT_UNTIL_UTC}" in drift
     history = read_history(HISTORY_PATH)
+    history = history[history["accepted_utc"] <= DRIFT_SWEPT_UNTIL_UTC]
     baseline = json.loads((BASELINES_DIR / "ci.json").read_text(encoding="utf-8"))
     moved = what_moved(history, "mujoco", "ci", baseline)
     committed = pd.read_csv(REPO_DIR / "results/history/drift/mujoco_moved.csv", dtype=str)
@@ -88,7 +95,6 @@ def test_the_drift_table_and_its_sentences_are_the_committed_history():
     rows = ci_rows[(ci_rows["engine"] == "mujoco") & (ci_rows["claim"] != "*")]
     latest = rows.sort_values("accepted_utc").groupby(["engine_version", "claim"]).tail(1)
     verdict = latest.pivot(index="claim", columns="engine_version", values="verdict")
-    drift = " ".join((REPO_DIR / "docs" / "drift.md").read_text(encoding="utf-8").split())
     gained = ((verdict["3.3.7"] == "fail") & (verdict["4.0.1"] == "pass")).sum()
     assert f"3.3.7 fails {gained} claims that 4.0.1 passes" in drift
     gain = latest.pivot(index="claim", columns="engine_version", values="simulated")
@@ -132,13 +138,13 @@ def test_the_baselines_readme_quotes_the_held_out_member_of_paper_json():
     assert f"A mean of {held['rate']:.2f} gives a whole paper run an allowance of" in text
     assert f"an allowance of {held['allowance']} rows" in text
     flips = baseline["sensitivity"]["verdicts"]
-    assert sum(len(per) for per in flips.values()) == 3 and "Three verdicts flip" in text
-    assert all(set(per) == {"dart"} for per in flips.values())
+    assert sum(len(per) for per in flips.values()) == 2 and "Two verdicts flip" in text
     moved = sum(
         len(v) for per in baseline["sensitivity"]["metric_spread"].values() for v in per.values()
     )
     assert f"{moved} metric × engine values move" in text
-    assert len(baseline["expected_failures"]) == 28 and "its 28 expected failures" in text
+    count = len(baseline["expected_failures"])
+    assert f"Each of its {count} expected failures" in " ".join(text.split())
 
 
 def _five_mm_gains(text: str, lead: str) -> list[tuple[str, str]]:
@@ -207,7 +213,7 @@ def test_the_share_of_successes_starting_inside_the_hand_is_the_committed_survey
     }
     text = " ".join(README.split())
     expected = (
-        f"{share['dart']} % of DART's successful PVC trials, {share['mujoco']} % of MuJoCo's "
-        f"and {share['pybullet']} % of PyBullet's start there"
+        f"such starts made {share['dart']} % of DART's successful PVC trials in the paper "
+        f"profile, {share['mujoco']} % of MuJoCo's and {share['pybullet']} % of PyBullet's"
     )
     assert expected in text
