@@ -50,6 +50,8 @@ def test_the_baseline_was_accepted_with_a_sensitivity_ensemble():
 
 def test_every_metric_of_another_machine_is_within_the_baselines_tolerance():
     _, _, rows = _compared()
+    readme = " ".join((BASELINES_DIR / "README.md").read_text(encoding="utf-8").split())
+    assert f"all {len(rows)} of those values are within the baseline's tolerances" in readme
     assert len(rows) > 100
     failing = [
         f"{r.experiment}.{r.metric}@{r.engine}: {r.simulated} vs {r.published}"
