@@ -95,3 +95,12 @@ def test_the_skin_timestep_halving_table_is_the_committed_measurement(monkeypatc
     assert "\n".join(lines[start:end]) == _bench("timestep_convergence").markdown_table(data)
     assert data["skin"] is True
     assert {r["engine"] for r in data["results"]} == {"mujoco", "pybullet", "dart", "klampt"}
+
+
+def test_the_quick_profile_time_budget_is_the_committed_run():
+    data = json.loads((BENCH_RESULTS / "trial_time_budget_quick.json").read_text(encoding="utf-8"))
+    table = _table_after("<!-- generated from results/bench/trial_time_budget_quick.json")
+    assert table == _bench("trial_time_budget").markdown_table(data)
+    dart_grasps = data["grasp_outcomes"]["dart"]["power_grasp"]
+    assert (dart_grasps["trials"], round(dart_grasps["wall_s"])) == (169, 614)
+    assert "DART's 169 power\ngrasps alone take 614 s" in DOC
