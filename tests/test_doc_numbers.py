@@ -104,3 +104,14 @@ def test_the_quick_profile_time_budget_is_the_committed_run():
     dart_grasps = data["grasp_outcomes"]["dart"]["power_grasp"]
     assert (dart_grasps["trials"], round(dart_grasps["wall_s"])) == (169, 614)
     assert "DART's 169 power\ngrasps alone take 614 s" in DOC
+
+
+def test_the_skin_study_table_is_the_committed_summary():
+    doc = (REPO_DIR / "docs" / "skin.md").read_text(encoding="utf-8")
+    summary = json.loads((BENCH_RESULTS / "skin_study_paper.json").read_text(encoding="utf-8"))
+    bench = _bench("skin_study_summary")
+    block = doc[doc.index("<!-- generated from results/bench/skin_study_paper.json") :]
+    block = block.split("\n", 1)[1]
+    expected = bench.markdown_table(summary) + "\n\n"
+    expected += "\n".join(f"- {s}" for s in bench.spread_sentences(summary)) + "\n"
+    assert block.startswith(expected), "docs/skin.md: rerun bench/skin_study_summary.py --table"

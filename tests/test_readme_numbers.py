@@ -217,3 +217,28 @@ def test_the_share_of_successes_starting_inside_the_hand_is_the_committed_survey
         f"profile, {share['mujoco']} % of MuJoCo's and {share['pybullet']} % of PyBullet's"
     )
     assert expected in text
+
+
+def test_the_default_skin_spread_is_the_committed_skin_study():
+    summary = json.loads(
+        (REPO_DIR / "results" / "bench" / "skin_study_paper.json").read_text(encoding="utf-8")
+    )
+    rows = [r for r in summary["rows"] if r["stiffness_n_per_m"] == 7900.0]
+    gains = {r["engine"]: r["suction_gain_pct"] for r in rows}
+    assert set(gains) == {"mujoco", "pybullet", "dart", "klampt"}
+    assert {r["grid_step_m"] for r in rows} == {0.01}
+    names = {"mujoco": "MuJoCo", "pybullet": "PyBullet", "dart": "DART", "klampt": "Klamp't"}
+    listed = ", ".join(f"{names[e]} {gains[e]:.1f} %" for e in ("mujoco", "pybullet", "dart"))
+    spread = max(gains.values()) - min(gains.values())
+    text = " ".join(README.split())
+    assert (
+        f"reads {listed} and Klamp't {gains['klampt']:.1f} %, a spread of {spread:.1f} points "
+        "across the four engines" in text
+    )
+    default = [
+        json.loads((BASELINES_DIR / "paper.json").read_text(encoding="utf-8"))["metrics"][
+            "pvc_tube_grid"
+        ][e]["suction_gain_pct"]
+        for e in ("mujoco", "pybullet", "dart")
+    ]
+    assert f"against {max(default) - min(default):.1f} points across the three default" in text
