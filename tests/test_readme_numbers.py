@@ -242,3 +242,21 @@ def test_the_default_skin_spread_is_the_committed_skin_study():
         for e in ("mujoco", "pybullet", "dart")
     ]
     assert f"against {max(default) - min(default):.1f} points across the three default" in text
+
+
+def test_the_stiff_contact_spread_without_the_skin_is_the_committed_skin_study():
+    summary = json.loads(
+        (REPO_DIR / "results" / "bench" / "skin_study_paper.json").read_text(encoding="utf-8")
+    )
+    gains = {
+        r["engine"]: r["suction_gain_pct"]
+        for r in summary["rows"]
+        if r["stiffness_n_per_m"] is None and r["grid_step_m"] == 0.01
+    }
+    names = {"mujoco": "MuJoCo", "pybullet": "PyBullet", "dart": "DART", "klampt": "Klamp't"}
+    listed = ", ".join(f"{names[e]} {gains[e]:.1f} %" for e in ("mujoco", "pybullet", "dart"))
+    spread = max(gains.values()) - min(gains.values())
+    assert (
+        f"gain reads {listed} and Klamp't {gains['klampt']:.1f} %, a spread of {spread:.1f} points."
+        in " ".join(README.split())
+    )
