@@ -22,28 +22,23 @@ import re
 import sys
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
-DEFAULT = ROOT / "results" / "bench" / "skin_study_paper.json"
-GRID = "pvc_tube_grid"
-_RUN = re.compile(rf"^{GRID}-(?P<setting>rigid|skin-[0-9.e+]+)(?:-grid(?P<step_mm>[0-9.]+)mm)?$")
+from suctionbench.harness.skin_study import GRID, scored_run
+
+_RUN = re.compile(rf"^{GRID}-(?P<setting>rigid|skin-[0-9.e+]+)(?:-grid[0-9.]+mm)?$")
 
 
 def summarize(study_dir: Path) -> dict:
     """The summary of every finished run under `study_dir` (module docstring)."""
     from suctionbench.harness.scoring.report import skin as finding
-    from suctionbench.harness.scoring.run_data import load_run
 
     rows = []
     for path in sorted(study_dir.iterdir()):
         match = _RUN.match(path.name)
-        if match is None or not (path / "run.json").is_file():
+        scored = None if match is None else scored_run(path, match["setting"])
+        if scored is None:
             continue
-        data = load_run(path).experiments.get(GRID)
-        if data is None:
-            continue
+        data, stiffness, step_m = scored
         setting = match["setting"]
-        stiffness = None if setting == finding.RIGID else float(setting.split("-", 1)[1])
-        step_m = float(data.info["metadata"]["experiment"]["sweep"]["grid"]["x_m"]["step"])
         git = data.info.get("git") or {}
         commit = (git.get("commit") or "")[:7] + ("-dirty" if git.get("dirty") else "")
         table = data.table

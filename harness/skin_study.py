@@ -144,21 +144,31 @@ def run_study(
     return 3 if failed else 0
 
 
+def scored_run(path: Path, setting: str):
+    """A finished run of the study (its `run.json` written): the PVC grid's `RunData`, the
+    setting's skin stiffness [N/m] (None: `finding.RIGID`) and the grid's final step [m];
+    None while the run has not finished."""
+    if not (path / "run.json").is_file():
+        return None
+    data = load_run(path).experiments.get(GRID)
+    if data is None:
+        return None
+    stiffness = None if setting == finding.RIGID else float(setting.split("-", 1)[1])
+    step_m = float(data.info["metadata"]["experiment"]["sweep"]["grid"]["x_m"]["step"])
+    return data, stiffness, step_m
+
+
 def study_rows(out_dir: Path) -> pd.DataFrame:
     """`finding.COLUMNS`, one row per engine x setting the study's runs have scored."""
     index = json.loads((Path(out_dir) / "study.json").read_text(encoding="utf-8"))
     rows = []
     for setting, subs in index["runs"].items():
         for sub in [subs] if isinstance(subs, str) else subs:
-            path = Path(out_dir) / sub
-            if not (path / "run.json").is_file():
+            scored = scored_run(Path(out_dir) / sub, setting)
+            if scored is None:
                 continue
-            data = load_run(path).experiments.get(GRID)
-            if data is None:
-                continue
-            stiffness = None if setting == finding.RIGID else float(setting.split("-", 1)[1])
-            step = float(data.info["metadata"]["experiment"]["sweep"]["grid"]["x_m"]["step"])
-            rows += finding.gains_of(setting, stiffness, data.table, dict(data.params), step)
+            data, stiffness, step_m = scored
+            rows += finding.gains_of(setting, stiffness, data.table, dict(data.params), step_m)
     return pd.DataFrame(rows, columns=list(finding.COLUMNS))
 
 

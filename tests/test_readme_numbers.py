@@ -219,17 +219,29 @@ def test_the_share_of_successes_starting_inside_the_hand_is_the_committed_survey
     assert expected in text
 
 
-def test_the_default_skin_spread_is_the_committed_skin_study():
+def _skin_study_gains(stiffness_n_per_m: float | None) -> tuple[dict[str, float], str, float]:
+    """The committed skin study's 1 cm suction gains at one setting, the README's way of
+    listing MuJoCo's, PyBullet's and DART's, and the engines' spread."""
     summary = json.loads(
         (REPO_DIR / "results" / "bench" / "skin_study_paper.json").read_text(encoding="utf-8")
     )
-    rows = [r for r in summary["rows"] if r["stiffness_n_per_m"] == 7900.0]
-    gains = {r["engine"]: r["suction_gain_pct"] for r in rows}
+    gains = {
+        r["engine"]: r["suction_gain_pct"]
+        for r in summary["rows"]
+        if r["stiffness_n_per_m"] == stiffness_n_per_m and r["grid_step_m"] == 0.01
+    }
+    names = {"mujoco": "MuJoCo", "pybullet": "PyBullet", "dart": "DART"}
+    listed = ", ".join(f"{names[e]} {gains[e]:.1f} %" for e in names)
+    return gains, listed, max(gains.values()) - min(gains.values())
+
+
+def test_the_default_skin_spread_is_the_committed_skin_study():
+    gains, listed, spread = _skin_study_gains(7900.0)
     assert set(gains) == {"mujoco", "pybullet", "dart", "klampt"}
-    assert {r["grid_step_m"] for r in rows} == {0.01}
-    names = {"mujoco": "MuJoCo", "pybullet": "PyBullet", "dart": "DART", "klampt": "Klamp't"}
-    listed = ", ".join(f"{names[e]} {gains[e]:.1f} %" for e in ("mujoco", "pybullet", "dart"))
-    spread = max(gains.values()) - min(gains.values())
+    summary = json.loads(
+        (REPO_DIR / "results" / "bench" / "skin_study_paper.json").read_text(encoding="utf-8")
+    )
+    assert {r["grid_step_m"] for r in summary["rows"] if r["stiffness_n_per_m"] == 7900.0} == {0.01}
     text = " ".join(README.split())
     assert (
         f"reads {listed} and Klamp't {gains['klampt']:.1f} %, a spread of {spread:.1f} points "
@@ -245,17 +257,8 @@ def test_the_default_skin_spread_is_the_committed_skin_study():
 
 
 def test_the_stiff_contact_spread_without_the_skin_is_the_committed_skin_study():
-    summary = json.loads(
-        (REPO_DIR / "results" / "bench" / "skin_study_paper.json").read_text(encoding="utf-8")
-    )
-    gains = {
-        r["engine"]: r["suction_gain_pct"]
-        for r in summary["rows"]
-        if r["stiffness_n_per_m"] is None and r["grid_step_m"] == 0.01
-    }
-    names = {"mujoco": "MuJoCo", "pybullet": "PyBullet", "dart": "DART", "klampt": "Klamp't"}
-    listed = ", ".join(f"{names[e]} {gains[e]:.1f} %" for e in ("mujoco", "pybullet", "dart"))
-    spread = max(gains.values()) - min(gains.values())
+    gains, listed, spread = _skin_study_gains(None)
+    assert set(gains) == {"mujoco", "pybullet", "dart", "klampt"}
     assert (
         f"gain reads {listed} and Klamp't {gains['klampt']:.1f} %, a spread of {spread:.1f} points."
         in " ".join(README.split())
