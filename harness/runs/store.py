@@ -109,8 +109,15 @@ def _write_json(path: Path, data: dict[str, Any]) -> None:
     atomic_write(path, lambda tmp: tmp.write_text(text))
 
 
+HARNESS_WRITTEN_PATHS = ("results/history",)
+"""Tracked paths the harness itself appends to (the history of verdicts): a change there is not
+a change of the harness, so it leaves `dirty` false (a drift sweep appends one engine version's
+rows before running the next)."""
+
+
 def git_info(repo_dir: Path = REPO_DIR) -> dict[str, Any]:
-    """`{"commit": sha or None, "dirty": bool or None}` of the repository holding the harness."""
+    """`{"commit": sha or None, "dirty": bool or None}` of the repository holding the harness;
+    `dirty` is whether a tracked file outside `HARNESS_WRITTEN_PATHS` differs from the commit."""
     if os.environ.get(GIT_ENV, "1") == "0":
         return {"commit": None, "dirty": None}
 
@@ -131,7 +138,8 @@ def git_info(repo_dir: Path = REPO_DIR) -> dict[str, Any]:
     commit = git("rev-parse", "HEAD")
     if commit is None:
         return {"commit": None, "dirty": None}
-    status = git("status", "--porcelain", "--untracked-files=no")
+    excluded = [f":(exclude){path}" for path in HARNESS_WRITTEN_PATHS]
+    status = git("status", "--porcelain", "--untracked-files=no", "--", ".", *excluded)
     return {"commit": commit.strip(), "dirty": None if status is None else bool(status.strip())}
 
 

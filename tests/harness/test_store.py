@@ -16,10 +16,12 @@ from test_executors import FakeTrial, deterministic, fake_records, fake_run
 
 from suctionbench.harness.runs.runner import run_records_to_store
 from suctionbench.harness.runs.store import (
+    GIT_ENV,
     NONDETERMINISTIC_COLUMNS,
     SCHEMA_VERSION,
     RunFormatError,
     RunStore,
+    git_info,
     read_run,
 )
 from suctionbench.harness.trials.records import record_key
@@ -186,3 +188,30 @@ def test_an_atomic_write_is_readable_as_the_umask_says(tmp_path):
     finally:
         os.umask(old)
     assert (tmp_path / "run.json").stat().st_mode & 0o777 == 0o644
+
+
+def test_git_info_is_dirty_for_code_changes_but_not_for_the_history_it_appends_to(
+    tmp_path, monkeypatch
+):
+    monkeypatch.setenv(GIT_ENV, "1")
+    (tmp_path / "results" / "history").mkdir(parents=True)
+    (tmp_path / "harness.py").write_text("x = 1\n")
+    (tmp_path / "results" / "published.yaml").write_text("claims: []\n")
+    (tmp_path / "results" / "history" / "verdicts.csv").write_text("claim,verdict\n")
+
+    def git(*args):
+        subprocess.run(["git", *args], cwd=tmp_path, check=True, capture_output=True)
+
+    git("init", "-q")
+    git("add", ".")
+    git("-c", "user.name=t", "-c", "user.email=t@t", "commit", "-qm", "start")
+    assert git_info(tmp_path)["dirty"] is False
+    with (tmp_path / "results" / "history" / "verdicts.csv").open("a") as f:
+        f.write("a,pass\n")
+    assert git_info(tmp_path)["dirty"] is False  # a drift sweep's own rows
+    (tmp_path / "results" / "published.yaml").write_text("claims: [a]\n")
+    assert git_info(tmp_path)["dirty"] is True  # the claims are an input
+    git("checkout", "-q", "--", "results/published.yaml")
+    (tmp_path / "harness.py").write_text("x = 2\n")
+    info = git_info(tmp_path)
+    assert info["dirty"] is True and len(info["commit"]) == 40
