@@ -71,7 +71,7 @@ def test_the_paper_profile_gains_are_those_of_the_contact_study():
         assert re.search(rf"\| {row[engine]} \| \+{re.escape(value)} \|", study), (engine, value)
 
 
-DRIFT_SWEPT_UNTIL_UTC = "2026-12-22T12:58:08Z"
+DRIFT_SWEPT_UNTIL_UTC = "2026-12-25T04:27:19Z"
 """The last row of the committed MuJoCo release sweep in `results/history/verdicts.csv`."""
 
 
@@ -97,9 +97,19 @@ def test_the_drift_table_and_its_sentences_are_the_committed_history():
     verdict = latest.pivot(index="claim", columns="engine_version", values="verdict")
     gained = ((verdict["3.3.7"] == "fail") & (verdict["4.0.1"] == "pass")).sum()
     assert f"3.3.7 fails {gained} claims that 4.0.1 passes" in drift
-    gain = latest.pivot(index="claim", columns="engine_version", values="simulated")
-    gain = gain.loc["pvc_tube_grid.suction_gain_pct"]
-    assert f"suction gain falls {gain['3.17.0']:.1f} → {gain['4.0.1']:.1f} %" in drift
+    passing = (verdict == "pass").sum()
+    assert (
+        "37 under 3.3.7, 49 under 3.17.0, 53 under 4.0.1, 4.1.0 and 4.2.0"
+        in drift
+    )
+    assert passing.to_dict() == {"3.17.0": 49, "3.3.7": 37, "4.0.1": 53, "4.1.0": 53, "4.2.0": 53}
+    value = latest.pivot(index="claim", columns="engine_version", values="simulated")
+    suction = value.loc["pvc_tube_grid.suction_gain_pct"].astype(float)
+    drag = value.loc["pvc_tube_grid.drag_gain_pct"].astype(float)
+    assert f"PVC suction gain rises {suction['3.3.7']:.1f} → {suction['3.17.0']:.1f} %" in drift
+    later = ["3.17.0", "4.0.1", "4.1.0", "4.2.0"]
+    assert suction[later].nunique() == 1 and drag[later].nunique() == 1
+    assert f"suction {suction['4.0.1']:.1f} % and drag {drag['4.0.1']:.0f} % from 3.17.0" in drift
 
 
 BASELINES_README = " ".join((BASELINES_DIR / "README.md").read_text(encoding="utf-8").split())
