@@ -333,9 +333,43 @@ def _cmd_check(args) -> int:
     return run_from_args(args)
 
 
+def _checked_skin(args) -> float | None:
+    """`--skin`'s stiffness [N/m] (`default`: the hand's, hand_description/mechanics.yaml), None
+    without it; a contact other than stiff under it, or a stiffness whose step some engine
+    cannot hold, is bad input, before anything is written."""
+    if args.skin is None:
+        return None
+    from suctionbench.harness.model.hand import HandMechanics
+    from suctionbench.harness.paths import EXPERIMENTS_DIR
+    from suctionbench.harness.reproduce import with_skin_option
+    from suctionbench.harness.runs.catalogue import PAPER_EXPERIMENTS
+    from suctionbench.harness.runs.experiments import trial_timestep_s
+    from suctionbench.harness.runs.schema import load_experiment
+
+    stiffness = HandMechanics.load().skin_stiffness_n_per_m if args.skin == "default" else args.skin
+    given = args.skin if args.skin == "default" else f"{args.skin:g}"
+    if args.contact not in (None, "stiff"):
+        raise BadInput(
+            f"--skin {given}: the skin needs the stiff contact under it (docs/skin.md), "
+            f"not --contact {args.contact}"
+        )
+    for name in PAPER_EXPERIMENTS:
+        experiment = load_experiment(EXPERIMENTS_DIR / f"{name}.yaml", args.profile)
+        try:
+            skinned = with_skin_option(experiment, stiffness)
+            if skinned is not experiment:
+                for engine in args.engines or skinned.engines:
+                    trial_timestep_s(skinned, engine)
+        except ValueError as exc:
+            first = str(exc).splitlines()[0].removeprefix("Value error, ")
+            raise BadInput(f"--skin {given}: {name}: {first}") from None
+    return stiffness
+
+
 def _cmd_reproduce(args) -> int:
     from suctionbench.harness.reproduce import reproduce
 
+    skin_n_per_m = _checked_skin(args)
     out = Path(args.out) if args.out else Path("results/runs") / f"reproduce-{args.profile}"
     _usable_out_dir(out)
     try:
@@ -343,6 +377,7 @@ def _cmd_reproduce(args) -> int:
             profile=args.profile,
             out=out,
             contact=args.contact,
+            skin_n_per_m=skin_n_per_m,
             perturbation=args.perturb,
             **_execution(args),
         )
@@ -369,6 +404,20 @@ def _stiffnesses_arg(text: str) -> list[float]:
     if not values or not all(v > 0 and math.isfinite(v) for v in values):
         raise argparse.ArgumentTypeError(f"takes positive stiffnesses in N/m, got {text!r}")
     return values
+
+
+def _skin_arg(text: str) -> float | str:
+    if text.strip() == "default":
+        return "default"
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"takes a stiffness in N/m or `default`, got {text!r}"
+        ) from None
+    if not (value > 0 and math.isfinite(value)):
+        raise argparse.ArgumentTypeError(f"takes a positive stiffness in N/m, got {text!r}")
+    return value
 
 
 def _grid_step_arg(text: str) -> tuple[str, float]:
@@ -599,6 +648,15 @@ def build_parser() -> argparse.ArgumentParser:
     rep = sub.add_parser("reproduce", help="run every paper experiment, score, report")
     _add_execution_args(rep, REPRODUCE_ENGINES, default_out="results/runs/reproduce-<profile>")
     _add_perturbation_arg(rep)
+    rep.add_argument(
+        "--skin",
+        type=_skin_arg,
+        default=None,
+        metavar="N_PER_M",
+        help="the orifice's skin on every grasp-acquisition experiment, on stiff contact: its "
+        "stiffness in N/m, or `default` for the hand's (docs/skin.md; default: each "
+        "experiment's hand, no skin in the paper experiments)",
+    )
     rep.set_defaults(func=_cmd_reproduce)
 
     dft = sub.add_parser(

@@ -147,6 +147,30 @@ def with_contact(experiment: Experiment, contact: str | None) -> Experiment:
     return Experiment.model_validate({**experiment.model_dump(), "contact": contact})
 
 
+def with_skin(experiment: Experiment, stiffness_n_per_m: float | None) -> Experiment:
+    """The experiment on stiff contact, with a skin of `stiffness_n_per_m` (None: none)."""
+    data = experiment.model_dump()
+    hand = dict(data["hand"])
+    mechanics = dict(hand.get("mechanics") or {})
+    if stiffness_n_per_m is None:
+        hand["skin"] = False
+        mechanics = {k: v for k, v in mechanics.items() if not k.startswith("skin_")}
+    else:
+        hand["skin"] = True
+        mechanics["skin_stiffness_n_per_m"] = float(stiffness_n_per_m)
+    hand["mechanics"] = mechanics
+    return Experiment.model_validate({**data, "hand": hand, "contact": "stiff"})
+
+
+def with_skin_option(experiment: Experiment, skin_n_per_m: float | None) -> Experiment:
+    """A grasp-acquisition experiment with the orifice's skin of `skin_n_per_m` on stiff contact
+    (`with_skin`); the other kinds, whose hands carry no skin, unchanged, as is every
+    experiment when `skin_n_per_m` is None."""
+    if skin_n_per_m is None or experiment.kind != "acquisition":
+        return experiment
+    return with_skin(experiment, skin_n_per_m)
+
+
 def with_perturbation(experiment: Experiment, perturbation: int) -> Experiment:
     """The experiment with every seed offset by `perturbation` (0: unchanged).
 
@@ -169,6 +193,7 @@ def reproduce(
     scheduler=None,
     contact: str | None = None,
     perturbation: int = 0,
+    skin_n_per_m: float | None = None,
 ) -> int:
     """Every paper experiment at a profile, then the report, the claims table (``check.txt``)
     and a one-screen summary; the exit code is 1 when a verdict differs from the profile's
@@ -176,7 +201,13 @@ def reproduce(
 
     `contact` names a contact profile (`adapters.contact_profiles`) for every experiment; None
     keeps each experiment's own `contact:` (the defaults unless it says otherwise).
-    `perturbation` > 0 runs the perturbed member of that number (`with_perturbation`)."""
+    `perturbation` > 0 runs the perturbed member of that number (`with_perturbation`).
+    `skin_n_per_m` puts the orifice's skin of that stiffness on every grasp-acquisition
+    experiment, on stiff contact (`with_skin_option`); None keeps each experiment's hand."""
+    if skin_n_per_m is not None and contact not in (None, "stiff"):
+        raise ValueError(
+            f"a skin needs the stiff contact under it (docs/skin.md), not contact {contact!r}"
+        )
     out_dir = Path(out) if out else Path("results/runs") / f"reproduce-{profile}"
     out_dir.mkdir(parents=True, exist_ok=True)
     start = time.perf_counter()
@@ -189,6 +220,7 @@ def reproduce(
     for name in PAPER_EXPERIMENTS:
         experiment = load_experiment(EXPERIMENTS_DIR / f"{name}.yaml", profile)
         experiment = with_perturbation(with_contact(experiment, contact), perturbation)
+        experiment = with_skin_option(experiment, skin_n_per_m)
         print(f"[{name}] {experiment.paper}", file=sys.stderr)
         if experiment.kind == "acquisition":
             share_parts(acquisitions, out_dir / name, experiment.content_hash())
@@ -222,6 +254,7 @@ def reproduce(
         "kind": "reproduce",
         "profile": profile,
         "perturbation": perturbation,
+        "skin_n_per_m": skin_n_per_m,
         "engines": list(engines),
         "experiments": experiments,
         "controls": controls,

@@ -22,7 +22,7 @@ from pathlib import Path
 import pandas as pd
 
 from suctionbench.harness.paths import EXPERIMENTS_DIR
-from suctionbench.harness.reproduce import run_experiment
+from suctionbench.harness.reproduce import run_experiment, with_skin
 from suctionbench.harness.runs.schema import SCHEMA_VERSION, Experiment, load_experiment
 from suctionbench.harness.runs.store import atomic_write
 from suctionbench.harness.scoring.report import skin as finding
@@ -38,21 +38,6 @@ STIFFNESSES_N_PER_M = (700.0, 2000.0, 7900.0, 20000.0, 100000.0)
 """From about MuJoCo's default softness on the tube (700 N/m) through the default skin
 (7.9e3 N/m, hand_description/mechanics.yaml) to nearly rigid (1e5 N/m)."""
 STUDY_ENGINES = ("mujoco", "pybullet", "dart", "klampt")
-
-
-def with_skin(experiment: Experiment, stiffness_n_per_m: float | None) -> Experiment:
-    """The experiment on stiff contact, with a skin of `stiffness_n_per_m` (None: none)."""
-    data = experiment.model_dump()
-    hand = dict(data["hand"])
-    mechanics = dict(hand.get("mechanics") or {})
-    if stiffness_n_per_m is None:
-        hand["skin"] = False
-        mechanics = {k: v for k, v in mechanics.items() if not k.startswith("skin_")}
-    else:
-        hand["skin"] = True
-        mechanics["skin_stiffness_n_per_m"] = float(stiffness_n_per_m)
-    hand["mechanics"] = mechanics
-    return Experiment.model_validate({**data, "hand": hand, "contact": "stiff"})
 
 
 def with_grid_step(experiment: Experiment, step_m: float) -> Experiment:
