@@ -115,3 +115,31 @@ def test_the_skin_study_table_is_the_committed_summary():
     expected = bench.markdown_table(summary) + "\n\n"
     expected += "\n".join(f"- {s}" for s in bench.spread_sentences(summary)) + "\n"
     assert block.startswith(expected), "docs/skin.md: rerun bench/skin_study_summary.py --table"
+
+
+def test_the_whole_reproduction_with_the_skin_is_the_committed_comparison():
+    doc = (REPO_DIR / "docs" / "skin.md").read_text(encoding="utf-8")
+    result = json.loads((BENCH_RESULTS / "skin_reproduce_quick.json").read_text(encoding="utf-8"))
+    bench = _bench("skin_reproduce")
+    marker = "<!-- generated from results/bench/skin_reproduce_quick.json"
+    block = doc[doc.index(marker) :].split("\n", 1)[1]
+    assert block.startswith(bench.markdown_tables(result)), "rerun bench/skin_reproduce.py"
+    without, with_skin = result["without"], result["with"]
+    assert without["skin_n_per_m"] is None and with_skin["skin_n_per_m"] == 7900.0
+    assert without["profile"] == with_skin["profile"] == "quick"
+    text = " ".join(doc.split())
+    differ = len(without["paper_claims_engines_differ"])
+    assert f"on {differ} of the {without['paper_claims']} paper-result claims" in text
+    assert with_skin["paper_claims_engines_differ"] == []
+    assert f"({result['elapsed_ratio']:.2f} and {result['cpu_ratio']:.2f} times)" in text
+    assert f"{without['elapsed_s']:.0f} s elapsed and {without['cpu_s']:.0f} CPU-s" in text
+    assert f"{with_skin['elapsed_s']:.0f} s and {with_skin['cpu_s']:.0f} CPU-s" in text
+    held = {e: c["discriminating"] for e, c in with_skin["headline"].items()}
+    assert set(held.values()) == {7} and "each of the three engines holds 7 paper results" in text
+    shipped = {e: c["discriminating"] for e, c in without["headline"].items()}
+    assert shipped == {"dart": 7, "mujoco": 20, "pybullet": 7}
+    changed = {(r["claim"], r["engine"]) for r in result["changed"]}
+    assert sum(e == "mujoco" for _, e in changed) == 10 and "ten of MuJoCo's" in text
+    assert changed - {(c, "mujoco") for c, _ in changed} == {
+        ("pvc_tube_grid.ray_30deg_suction_reach", "dart")
+    }

@@ -273,3 +273,16 @@ def test_the_stiff_contact_spread_without_the_skin_is_the_committed_skin_study()
         f"gain reads {listed} and Klamp't {gains['klampt']:.1f} %, a spread of {spread:.1f} points."
         in " ".join(README.split())
     )
+
+
+def test_the_readme_quotes_the_whole_reproduction_with_the_skin():
+    result = json.loads(
+        (REPO_DIR / "results" / "bench" / "skin_reproduce_quick.json").read_text(encoding="utf-8")
+    )
+    without, with_skin = result["without"], result["with"]
+    assert with_skin["paper_claims_engines_differ"] == []
+    assert (
+        f"reach the same verdict on all {with_skin['paper_claims']} paper-result claims (they "
+        f"differ on {len(without['paper_claims_engines_differ'])} as shipped" in README
+    )
+    assert f"in {result['elapsed_ratio']:.2f} times the time" in README
