@@ -2,10 +2,10 @@
 
 from __future__ import annotations
 
-import importlib.util
 import json
 
 import pytest
+from bench_scripts import load_bench
 
 from suctionbench.harness.paths import REPO_DIR
 
@@ -14,10 +14,7 @@ BENCH_RESULTS = REPO_DIR / "results" / "bench"
 
 
 def _bench(name: str):
-    spec = importlib.util.spec_from_file_location(name, REPO_DIR / "bench" / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_bench(name)
 
 
 def _table_after(marker: str) -> str:

@@ -180,14 +180,9 @@ def test_the_readme_example_is_the_shipped_experiment():
 
 def _timings_table():
     """`bench/timings_table.py` (a script, not a package module)."""
-    import importlib.util
+    from bench_scripts import load_bench
 
-    spec = importlib.util.spec_from_file_location(
-        "timings_table", REPO_DIR / "bench" / "timings_table.py"
-    )
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_bench("timings_table")
 
 
 def test_the_timings_table_is_the_committed_measurements():

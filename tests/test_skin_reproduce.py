@@ -2,20 +2,12 @@
 
 from __future__ import annotations
 
-import importlib.util
-
 import pytest
-
-from suctionbench.harness.paths import REPO_DIR
+from bench_scripts import load_bench
 
 
 def _bench():
-    spec = importlib.util.spec_from_file_location(
-        "skin_reproduce", REPO_DIR / "bench" / "skin_reproduce.py"
-    )
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_bench("skin_reproduce")
 
 
 def test_compare_lists_only_the_changed_verdicts_and_the_time_ratios(monkeypatch, tmp_path):

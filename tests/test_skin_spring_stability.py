@@ -3,22 +3,12 @@
 
 from __future__ import annotations
 
-import importlib.util
-import sys
-
 import pytest
-
-from suctionbench.harness.paths import REPO_DIR
+from bench_scripts import load_bench
 
 
 def _bench():
-    spec = importlib.util.spec_from_file_location(
-        "skin_spring_stability", REPO_DIR / "bench" / "skin_spring_stability.py"
-    )
-    module = importlib.util.module_from_spec(spec)
-    sys.modules[spec.name] = module  # dataclasses resolve their annotations through it
-    spec.loader.exec_module(module)
-    return module
+    return load_bench("skin_spring_stability")
 
 
 @pytest.fixture(scope="module")

@@ -2,17 +2,11 @@
 
 from __future__ import annotations
 
-import importlib.util
-
-from suctionbench.harness.paths import REPO_DIR
+from bench_scripts import load_bench
 
 
 def _bench():
-    path = REPO_DIR / "bench" / "skin_study_summary.py"
-    spec = importlib.util.spec_from_file_location("skin_study_summary", path)
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
+    return load_bench("skin_study_summary")
 
 
 def _row(run, engine, k, step_m, suction, drag=5.0):
