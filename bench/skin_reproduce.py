@@ -1,17 +1,20 @@
-"""What the orifice's skin does to the whole reproduction: one profile run without and with it.
+"""What the orifice's skin and the stiff contact under it do to the whole reproduction.
 
-Reads two finished ``reproduce`` runs of the same profile, one as shipped and one with
-``--skin`` (every grasp-acquisition experiment on the harness's skin and stiff contact), and
-writes, per run, the skin it ran with, the headline's paper-result counts per engine (rows
-that hold and fail under their control, that hold under it too, that fail), the paper-result
-claims on whose verdict the engines differ, the trials' summed
-wall time in the grasp experiments per engine, and the elapsed and CPU seconds from each run's
-``/usr/bin/time -v`` log; then every claim × engine row whose verdict differs between them.
-Nothing is simulated; run the two commands one after the other on the same idle cores:
+Reads finished ``reproduce`` runs of one profile: the first as shipped (the reference), each
+other one a variant (``--contact stiff``: the engines' stiff contacts alone; ``--skin``: the
+harness's skin on them, on every grasp-acquisition experiment). Per run it writes its setting
+(contact and skin of its grasp experiments), the headline's paper-result counts per engine
+(rows that hold and fail under their control, that hold under it too, that fail), the
+paper-result claims on whose verdict the engines differ, the trials' summed wall time in the
+grasp experiments per engine, and the elapsed and CPU seconds of its ``/usr/bin/time -v``
+log; per variant, every claim × engine row whose verdict differs from the reference's, and its
+time as a ratio of the reference's. Nothing is simulated; run the commands one after the other
+on the same idle cores:
 
-    suctionbench reproduce --profile quick --out A          # under /usr/bin/time -v > A.log
-    suctionbench reproduce --profile quick --skin default --out B   # > B.log
-    .venv/bin/python bench/skin_reproduce.py A B --time-logs A.log B.log --json FILE
+    suctionbench reproduce --profile quick --out A                       # /usr/bin/time -v > A.log
+    suctionbench reproduce --profile quick --contact stiff --out B       # > B.log
+    suctionbench reproduce --profile quick --skin default --out C        # > C.log
+    .venv/bin/python bench/skin_reproduce.py A B C --time-logs A.log B.log C.log --json FILE
     .venv/bin/python bench/skin_reproduce.py --table FILE   # the markdown tables of a JSON
 """
 
@@ -37,22 +40,51 @@ def time_log(path: Path) -> dict[str, float]:
     return {"elapsed_s": round(elapsed, 1), "cpu_s": round(cpu, 1)}
 
 
+def grasp_setting(run_dir: Path) -> tuple[str, float | None]:
+    """(contact, skin stiffness [N/m] or None) of the run's grasp-acquisition experiments."""
+    contacts, skins = set(), set()
+    for name in GRASP_EXPERIMENTS:
+        info = json.loads((run_dir / name / "run.json").read_text(encoding="utf-8"))
+        experiment = info["metadata"]["experiment"]
+        contacts.add(experiment.get("contact", "default"))
+        hand = experiment.get("hand") or {}
+        mechanics = hand.get("mechanics") or {}
+        skins.add(mechanics.get("skin_stiffness_n_per_m") if hand.get("skin") else None)
+    if len(contacts) != 1 or len(skins) != 1:
+        raise SystemExit(f"{run_dir}: its grasp experiments ran with several contacts or skins")
+    return contacts.pop(), skins.pop()
+
+
+def label(contact: str, skin_n_per_m: float | None) -> str:
+    """How the docs name a setting."""
+    if skin_n_per_m is not None:
+        return f"skin {skin_n_per_m:g} N/m"
+    return "as shipped" if contact == "default" else f"{contact} contact"
+
+
 def run_summary(run_dir: Path, log: Path | None) -> tuple[dict, dict]:
-    """(the run's summary, claim × engine -> (verdict, simulated)) of one reproduce run."""
+    """(the run's summary, claim@engine -> (verdict, simulated, evidence)) of one run."""
     index = json.loads((run_dir / "run.json").read_text(encoding="utf-8"))
+    contact, skin = grasp_setting(run_dir)
     report = check_run(run_dir, baselines_dir=None)
     trials = trial_tables(run_dir)
     grasps = trials[trials["experiment"].str.split("/").str[0].isin(GRASP_EXPERIMENTS)]
+    by_claim: dict[str, set[str]] = {}
+    for r in report.claim_rows("paper_result"):
+        by_claim.setdefault(r.claim, set()).add(r.verdict)
     summary = {
         "run": run_dir.name,
+        "label": label(contact, skin),
         "profile": index.get("profile"),
-        "skin_n_per_m": index.get("skin_n_per_m"),
+        "contact": contact,
+        "skin_n_per_m": skin,
         "commit": run_commit(run_dir),
         "headline": {
             engine: {k: c[k] for k in ("discriminating", "non_discriminating", "pass", "fail")}
             for engine, c in report.paper_counts_by_engine().items()
         },
-        "paper_rows": len(report.claim_rows("paper_result")),
+        "paper_claims": len(by_claim),
+        "paper_claims_engines_differ": sorted(c for c, v in by_claim.items() if len(v) > 1),
         "grasp_trial_time_s": {
             engine: round(float(group["wall_time_s"].fillna(0.0).sum()), 1)
             for engine, group in grasps.groupby("engine")
@@ -63,40 +95,47 @@ def run_summary(run_dir: Path, log: Path | None) -> tuple[dict, dict]:
     verdicts = {
         f"{r.claim}@{r.engine}": (r.verdict, r.simulated, r.evidence) for r in report.claim_rows()
     }
-    by_claim: dict[str, set[str]] = {}
-    for r in report.claim_rows("paper_result"):
-        by_claim.setdefault(r.claim, set()).add(r.verdict)
-    summary["paper_claims"] = len(by_claim)
-    summary["paper_claims_engines_differ"] = sorted(c for c, v in by_claim.items() if len(v) > 1)
     return summary, verdicts
 
 
-def compare(without: Path, with_skin: Path, logs: list[Path] | None = None) -> dict:
-    """The JSON this bench writes (module docstring)."""
-    logs = logs or [None, None]
-    a, va = run_summary(without, logs[0])
-    b, vb = run_summary(with_skin, logs[1])
-    if a["profile"] != b["profile"]:
-        raise SystemExit(f"runs of two profiles: {a['profile']} and {b['profile']}")
-    changed = []
-    for key in sorted(set(va) | set(vb)):
-        before, after = va.get(key, (None, None, None)), vb.get(key, (None, None, None))
+def changed_rows(reference: dict, variant: dict) -> list[dict]:
+    """The claim × engine rows whose verdict differs between the two runs' verdicts."""
+    rows = []
+    for key in sorted(set(reference) | set(variant)):
+        before = reference.get(key, (None, None, None))
+        after = variant.get(key, (None, None, None))
         if before[0] != after[0]:
             claim, engine = key.rsplit("@", 1)
-            changed.append(
+            rows.append(
                 {
                     "claim": claim,
                     "engine": engine,
                     "evidence": before[2] or after[2],
-                    "without": {"verdict": before[0], "simulated": before[1]},
-                    "with": {"verdict": after[0], "simulated": after[1]},
+                    "reference": {"verdict": before[0], "simulated": before[1]},
+                    "variant": {"verdict": after[0], "simulated": after[1]},
                 }
             )
-    result = {"machine": this_machine(), "without": a, "with": b, "changed": changed}
-    if "elapsed_s" in a and "elapsed_s" in b:
-        result["elapsed_ratio"] = round(b["elapsed_s"] / a["elapsed_s"], 2)
-        result["cpu_ratio"] = round(b["cpu_s"] / a["cpu_s"], 2)
-    return result
+    return rows
+
+
+def compare(runs: list[Path], logs: list[Path] | None = None) -> dict:
+    """The JSON this bench writes (module docstring); `runs[0]` is the reference."""
+    logs = logs or [None] * len(runs)
+    if len(logs) != len(runs):
+        raise SystemExit(f"{len(runs)} runs but {len(logs)} time logs")
+    summaries = [run_summary(run, log) for run, log in zip(runs, logs, strict=True)]
+    reference, reference_verdicts = summaries[0]
+    profiles = sorted({s["profile"] for s, _ in summaries})
+    if len(profiles) != 1:
+        raise SystemExit(f"runs of several profiles: {', '.join(profiles)}")
+    variants = []
+    for summary, verdicts in summaries[1:]:
+        summary["changed"] = changed_rows(reference_verdicts, verdicts)
+        if "elapsed_s" in reference and "elapsed_s" in summary:
+            summary["elapsed_ratio"] = round(summary["elapsed_s"] / reference["elapsed_s"], 2)
+            summary["cpu_ratio"] = round(summary["cpu_s"] / reference["cpu_s"], 2)
+        variants.append(summary)
+    return {"machine": this_machine(), "reference": reference, "variants": variants}
 
 
 def _value(v) -> str:
@@ -106,46 +145,58 @@ def _value(v) -> str:
 
 
 def markdown_tables(result: dict) -> str:
-    """The headline per engine without and with the skin, then the rows that changed."""
-    a, b = result["without"], result["with"]
+    """Per run its time, the claims the engines differ on and each engine's held and
+    discriminating paper results; then per variant the rows whose verdict changed."""
+    runs = [result["reference"], *result["variants"]]
+    engines = sorted(result["reference"]["headline"])
     lines = [
-        "| engine | paper results held and discriminating, without the skin | with it | "
-        "grasp trials' time without (s) | with (s) |",
-        "|---|---|---|---|---|",
+        "| setting | elapsed (s) | CPU (s) | paper claims the engines differ on | "
+        + " | ".join(f"{e}: held, discriminating" for e in engines)
+        + " | "
+        + " | ".join(f"{e}: grasp trials (s)" for e in engines)
+        + " |",
+        "|---" * (4 + 2 * len(engines)) + "|",
     ]
-    for engine in sorted(a["headline"]):
-        lines.append(
-            f"| {engine} | {a['headline'][engine]['discriminating']} | "
-            f"{b['headline'][engine]['discriminating']} | {a['grasp_trial_time_s'][engine]:.0f} "
-            f"| {b['grasp_trial_time_s'][engine]:.0f} |"
-        )
-    lines += [
-        "",
-        "| claim | engine | without the skin | with it |",
-        "|---|---|---|---|",
-    ]
-    for row in result["changed"]:
-        w, s = row["without"], row["with"]
-        lines.append(
-            f"| `{row['claim']}` | {row['engine']} | {w['verdict']} ({_value(w['simulated'])}) "
-            f"| {s['verdict']} ({_value(s['simulated'])}) |"
-        )
+    for run in runs:
+        cells = [
+            run["label"],
+            f"{run['elapsed_s']:.0f}" if "elapsed_s" in run else "–",
+            f"{run['cpu_s']:.0f}" if "cpu_s" in run else "–",
+            f"{len(run['paper_claims_engines_differ'])} of {run['paper_claims']}",
+            *(str(run["headline"][e]["discriminating"]) for e in engines),
+            *(f"{run['grasp_trial_time_s'][e]:.0f}" for e in engines),
+        ]
+        lines.append("| " + " | ".join(cells) + " |")
+    for run in result["variants"]:
+        lines += [
+            "",
+            f"Verdicts that differ, {result['reference']['label']} -> {run['label']}:",
+            "",
+            "| claim | engine | " + result["reference"]["label"] + f" | {run['label']} |",
+            "|---|---|---|---|",
+        ]
+        for row in run["changed"]:
+            r, v = row["reference"], row["variant"]
+            lines.append(
+                f"| `{row['claim']}` | {row['engine']} | {r['verdict']} "
+                f"({_value(r['simulated'])}) | {v['verdict']} ({_value(v['simulated'])}) |"
+            )
     return "\n".join(lines) + "\n"
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("runs", nargs="*", type=Path, help="WITHOUT WITH: the two run dirs")
-    parser.add_argument("--time-logs", nargs=2, type=Path, help="their /usr/bin/time -v logs")
+    parser.add_argument("runs", nargs="*", type=Path, help="the reference run, then variants")
+    parser.add_argument("--time-logs", nargs="+", type=Path, help="their /usr/bin/time -v logs")
     parser.add_argument("--json", type=Path, help="write the comparison here")
     parser.add_argument("--table", type=Path, help="print the markdown tables of a JSON")
     args = parser.parse_args(argv)
     if args.table:
         print(markdown_tables(json.loads(args.table.read_text(encoding="utf-8"))), end="")
         return 0
-    if len(args.runs) != 2:
-        parser.error("give the run without the skin and the run with it")
-    result = compare(args.runs[0], args.runs[1], args.time_logs)
+    if len(args.runs) < 2:
+        parser.error("give the run as shipped and at least one variant")
+    result = compare(args.runs, args.time_logs)
     text = json.dumps(result, indent=1) + "\n"
     if args.json:
         args.json.write_text(text, encoding="utf-8")

@@ -121,22 +121,31 @@ def test_the_whole_reproduction_with_the_skin_is_the_committed_comparison():
     marker = "<!-- generated from results/bench/skin_reproduce_quick.json"
     block = doc[doc.index(marker) :].split("\n", 1)[1]
     assert block.startswith(bench.markdown_tables(result)), "rerun bench/skin_reproduce.py"
-    without, with_skin = result["without"], result["with"]
-    assert without["skin_n_per_m"] is None and with_skin["skin_n_per_m"] == 7900.0
-    assert without["profile"] == with_skin["profile"] == "quick"
+    shipped = result["reference"]
+    stiff, skin = result["variants"]
+    assert (shipped["contact"], shipped["skin_n_per_m"]) == ("default", None)
+    assert (stiff["contact"], stiff["skin_n_per_m"]) == ("stiff", None)
+    assert (skin["contact"], skin["skin_n_per_m"]) == ("stiff", 7900.0)
+    assert {shipped["profile"], stiff["profile"], skin["profile"]} == {"quick"}
     text = " ".join(doc.split())
-    differ = len(without["paper_claims_engines_differ"])
-    assert f"on {differ} of the {without['paper_claims']} paper-result claims" in text
-    assert with_skin["paper_claims_engines_differ"] == []
-    assert f"({result['elapsed_ratio']:.2f} and {result['cpu_ratio']:.2f} times)" in text
-    assert f"{without['elapsed_s']:.0f} s elapsed and {without['cpu_s']:.0f} CPU-s" in text
-    assert f"{with_skin['elapsed_s']:.0f} s and {with_skin['cpu_s']:.0f} CPU-s" in text
-    held = {e: c["discriminating"] for e, c in with_skin["headline"].items()}
-    assert set(held.values()) == {7} and "each of the three engines holds 7 paper results" in text
-    shipped = {e: c["discriminating"] for e, c in without["headline"].items()}
-    assert shipped == {"dart": 7, "mujoco": 20, "pybullet": 7}
-    changed = {(r["claim"], r["engine"]) for r in result["changed"]}
-    assert sum(e == "mujoco" for _, e in changed) == 10 and "ten of MuJoCo's" in text
-    assert changed - {(c, "mujoco") for c, _ in changed} == {
-        ("pvc_tube_grid.ray_30deg_suction_reach", "dart")
-    }
+    differ = [len(r["paper_claims_engines_differ"]) for r in (shipped, stiff, skin)]
+    assert differ == [10, 1, 0]
+    assert (
+        f"different verdicts on {differ[0]} of the {shipped['paper_claims']} paper-result claims;"
+        f" on the stiff contact alone on {differ[1]}" in text
+    )
+    assert stiff["paper_claims_engines_differ"] == ["pvc_tube_grid.ray_30deg_suction_reach"]
+    assert f"with the skin on {differ[2]}." in text
+    assert f"The stiff contact takes {stiff['elapsed_ratio']:.2f} times" in text
+    ratios = f"{skin['elapsed_ratio']:.2f} times ({skin['cpu_ratio']:.2f} times the CPU)"
+    assert f"the skin {ratios}" in text
+    for run in (stiff, skin):
+        assert {c["discriminating"] for c in run["headline"].values()} == {7}
+        paper = [r for r in run["changed"] if r["evidence"] == "paper_result"]
+        assert {r["engine"] for r in paper} <= {"mujoco", "dart"}
+        assert all(r["reference"]["verdict"] == "pass" for r in paper)
+    assert "each engine holds 7 paper results that fail under their control" in text
+    shipped_held = {e: c["discriminating"] for e, c in shipped["headline"].items()}
+    assert shipped_held == {"dart": 7, "mujoco": 20, "pybullet": 7}
+    fidelity = {r["claim"] for r in stiff["changed"] if r["evidence"] == "engine_fidelity"}
+    assert len(fidelity) == 3 and "moves three of its Table I fidelity rows" in text

@@ -274,10 +274,17 @@ def test_the_readme_quotes_the_whole_reproduction_with_the_skin():
     result = json.loads(
         (REPO_DIR / "results" / "bench" / "skin_reproduce_quick.json").read_text(encoding="utf-8")
     )
-    without, with_skin = result["without"], result["with"]
-    assert with_skin["paper_claims_engines_differ"] == []
+    shipped = result["reference"]
+    stiff, skin = result["variants"]
+    assert skin["skin_n_per_m"] == 7900.0 and skin["paper_claims_engines_differ"] == []
+    text = " ".join(README.split())
     assert (
-        f"reach the same verdict on all {with_skin['paper_claims']} paper-result claims (they "
-        f"differ on {len(without['paper_claims_engines_differ'])} as shipped" in README
+        f"reach the same verdict on all {skin['paper_claims']} paper-result claims (they "
+        f"differ on {len(shipped['paper_claims_engines_differ'])} as shipped" in text
     )
-    assert f"in {result['elapsed_ratio']:.2f} times the time" in README
+    assert f"in {skin['elapsed_ratio']:.2f} times the time" in text
+    assert (
+        f"stiff contacts alone (`--contact stiff`) they differ on "
+        f"{len(stiff['paper_claims_engines_differ'])}, in {stiff['elapsed_ratio']:.2f} times"
+        in text
+    )
