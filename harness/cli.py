@@ -529,8 +529,9 @@ def _add_execution_args(
         "--contact",
         choices=tuple(CONTACT_PROFILES),
         default=None,
-        help="contact settings: the engines' defaults or the matched profile "
-        "(docs/contact_compliance.md; default: the experiment's `contact:`)",
+        help="contact settings: the engines' defaults, the probe-matched profile "
+        "(docs/contact_compliance.md) or the stiff one under the skin (docs/skin.md) "
+        "(default: the experiment's `contact:`)",
     )
 
 
