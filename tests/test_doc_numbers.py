@@ -149,3 +149,20 @@ def test_the_whole_reproduction_with_the_skin_is_the_committed_comparison():
     assert shipped_held == {"dart": 7, "mujoco": 20, "pybullet": 7}
     fidelity = {r["claim"] for r in stiff["changed"] if r["evidence"] == "engine_fidelity"}
     assert len(fidelity) == 3 and "moves three of its Table I fidelity rows" in text
+
+
+def test_the_heavy_pad_paragraph_is_the_committed_bench():
+    doc = " ".join((REPO_DIR / "docs" / "skin.md").read_text(encoding="utf-8").split())
+    result = json.loads((BENCH_RESULTS / "skin_pad_mass.json").read_text(encoding="utf-8"))
+    assert result["densities_kgm3"] == [1100.0, 3950.0] and result["steps_s"] == [5e-4, 1e-3]
+    rows = {r["engine"]: r for r in result["results"]}
+    m, p, d = rows["mujoco"], rows["pybullet"], rows["dart"]
+    assert (
+        f"changes {m['outcome_flips']} of {m['in_both']} outcomes in MuJoCo, "
+        f"{p['outcome_flips']} of {p['in_both']} in PyBullet and "
+        f"{d['outcome_flips']} of {d['in_both']} in DART" in doc
+    )
+    shares = [r["outcome_flips"] / r["in_both"] for r in rows.values()]
+    assert f"({100 * min(shares):.0f}-{100 * max(shares):.0f} % of the trials" in doc
+    for r in rows.values():  # "halves the trials' time"
+        assert 0.3 < r["wall_s_heavy_1ms"] / r["wall_s_silicone_500us"] < 0.6
