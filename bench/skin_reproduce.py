@@ -40,18 +40,20 @@ def time_log(path: Path) -> dict[str, float]:
     return {"elapsed_s": round(elapsed, 1), "cpu_s": round(cpu, 1)}
 
 
-def grasp_setting(run_dir: Path) -> tuple[str, float | None]:
-    """(contact, skin stiffness [N/m] or None) of the run's grasp-acquisition experiments."""
+def grasp_setting(run) -> tuple[str, float | None]:
+    """(contact, skin stiffness [N/m] or None) of the grasp-acquisition experiments of a loaded
+    run (`RunData`); a skin without a stated stiffness has the hand's, as the report reads it."""
+    from suctionbench.harness.model.hand import HandMechanics
+
     contacts, skins = set(), set()
     for name in GRASP_EXPERIMENTS:
-        info = json.loads((run_dir / name / "run.json").read_text(encoding="utf-8"))
-        experiment = info["metadata"]["experiment"]
+        experiment = run.experiments[name].info["metadata"]["experiment"]
         contacts.add(experiment.get("contact", "default"))
         hand = experiment.get("hand") or {}
-        mechanics = hand.get("mechanics") or {}
-        skins.add(mechanics.get("skin_stiffness_n_per_m") if hand.get("skin") else None)
+        mechanics = HandMechanics.load(**(hand.get("mechanics") or {}))
+        skins.add(mechanics.skin_stiffness_n_per_m if hand.get("skin") else None)
     if len(contacts) != 1 or len(skins) != 1:
-        raise SystemExit(f"{run_dir}: its grasp experiments ran with several contacts or skins")
+        raise SystemExit(f"{run.path}: its grasp experiments ran with several contacts or skins")
     return contacts.pop(), skins.pop()
 
 
@@ -64,9 +66,8 @@ def label(contact: str, skin_n_per_m: float | None) -> str:
 
 def run_summary(run_dir: Path, log: Path | None) -> tuple[dict, dict]:
     """(the run's summary, claim@engine -> (verdict, simulated, evidence)) of one run."""
-    index = json.loads((run_dir / "run.json").read_text(encoding="utf-8"))
-    contact, skin = grasp_setting(run_dir)
     report = check_run(run_dir, baselines_dir=None)
+    contact, skin = grasp_setting(report.run)
     trials = trial_tables(run_dir)
     grasps = trials[trials["experiment"].str.split("/").str[0].isin(GRASP_EXPERIMENTS)]
     by_claim: dict[str, set[str]] = {}
@@ -75,7 +76,7 @@ def run_summary(run_dir: Path, log: Path | None) -> tuple[dict, dict]:
     summary = {
         "run": run_dir.name,
         "label": label(contact, skin),
-        "profile": index.get("profile"),
+        "profile": report.run.profile,
         "contact": contact,
         "skin_n_per_m": skin,
         "commit": run_commit(run_dir),
