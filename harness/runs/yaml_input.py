@@ -8,8 +8,9 @@ bomb grows exponentially), nesting deeper than `MAX_DEPTH` levels (PyYAML's comp
 constructor recurse, so `[[[[...` a few thousand deep would end in a `RecursionError`) and more
 than `MAX_NODES` values (the composer costs ~50 us a node in pure Python). Only then are the
 checked events composed and constructed by the SafeLoader's own composer and constructor (no tag
-runs code; the text is parsed once), and a value the constructor cannot read (`2019-13-45` as a
-date) is named with its line.
+runs code; the text is parsed once); a key given twice in one mapping (PyYAML would keep the
+last without a word) and a value the constructor cannot read (`2019-13-45` as a date) are named
+with their line.
 """
 
 from __future__ import annotations
@@ -174,6 +175,31 @@ def _line_map(root: yaml.Node | None) -> dict[tuple, int]:
     return lines
 
 
+def _duplicate_key(name: str, root: yaml.Node | None) -> ExperimentError | None:
+    """The first key written twice in one mapping: PyYAML keeps the last without a word, so
+    the first would be read by no one (at most `MAX_DEPTH` deep)."""
+    stack = [(root, ())] if root is not None else []
+    while stack:
+        node, path = stack.pop()
+        if isinstance(node, yaml.MappingNode):
+            seen: dict[str, int] = {}
+            for key, value in node.value:
+                if isinstance(key, yaml.ScalarNode):
+                    line = key.start_mark.line + 1
+                    if key.value in seen:
+                        field = ".".join(str(p) for p in (*path, key.value))
+                        return _fail(
+                            name, line, field,
+                            f"given twice in one mapping (first on line {seen[key.value]}); "
+                            "only one of them would be read",
+                        )  # fmt: skip
+                    seen[key.value] = line
+                    stack.append((value, (*path, key.value)))
+        elif isinstance(node, yaml.SequenceNode):
+            stack.extend((item, (*path, i)) for i, item in enumerate(node.value))
+    return None
+
+
 def _unreadable_value(name: str, root: yaml.Node, exc: Exception) -> ExperimentError:
     """The first scalar the constructor cannot read (`exc` came from constructing `root`)."""
     probe = yaml.SafeLoader("")
@@ -214,6 +240,9 @@ def read_document(path: Path) -> tuple[Any, dict[tuple, int]]:
     loader = _Replay(check_events(text, name))
     try:
         root = loader.get_single_node()
+        duplicate = _duplicate_key(name, root)
+        if duplicate is not None:
+            raise duplicate
         try:
             data = loader.construct_document(root) if root is not None else None
         except yaml.YAMLError:

@@ -68,6 +68,14 @@ BAD = {
         GOOD.replace("  rays: {", "  tilt_deg: [0.0, 5.0]\n  rays: {", 1),
         "sweep.grid.mirror_x: a tilt of 5 deg at -x is a tilt of -5 deg at +x",
     ),
+    "key_given_twice": (
+        GOOD.replace("timing:", "engines: [mujoco]\ntiming:", 1),
+        "engines: given twice in one mapping (first on line 8); only one of them would be read",
+    ),
+    "nested_key_given_twice": (
+        GOOD.replace("    mirror_x: true", "    mirror_x: true\n    mirror_x: false", 1),
+        "sweep.grid.mirror_x: given twice in one mapping",
+    ),
     "unknown_hand_argument": (
         GOOD.replace("timing:", "hand: {args: {finger_width_m: 0.02}}\ntiming:", 1),
         "hand.args: unknown hand argument 'finger_width_m'; valid: finger_length_m,",
