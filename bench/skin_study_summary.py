@@ -72,6 +72,12 @@ def _stiffness(k: float | None) -> str:
     return "none (rigid pad)" if k is None else f"{k:g}"
 
 
+def _run_order(row: dict) -> tuple[float, float]:
+    """Softest skin first, without the skin last; the coarser grid first."""
+    stiffness = row["stiffness_n_per_m"]
+    return (math.inf if stiffness is None else stiffness, -row["grid_step_m"])
+
+
 def markdown_table(summary: dict) -> str:
     """One row per run and engine, softest skin first, without the skin last."""
     lines = [
@@ -79,14 +85,7 @@ def markdown_table(summary: dict) -> str:
         "| drag gain | trials | trial time (s) |",
         "|---|---|---|---|---|---|---|---|",
     ]
-    order = sorted(
-        summary["rows"],
-        key=lambda r: (
-            math.inf if r["stiffness_n_per_m"] is None else r["stiffness_n_per_m"],
-            -r["grid_step_m"],
-            r["engine"],
-        ),
-    )
+    order = sorted(summary["rows"], key=lambda r: (*_run_order(r), r["engine"]))
     for r in order:
         gains = [
             "-" if r[k] is None else f"{r[k]:.1f} %" for k in ("suction_gain_pct", "drag_gain_pct")
@@ -105,7 +104,7 @@ def spreads(summary: dict) -> list[dict]:
     by_run: dict[str, list[dict]] = {}
     for r in summary["rows"]:
         by_run.setdefault(r["run"], []).append(r)
-    for run, rows in sorted(by_run.items()):
+    for run, rows in sorted(by_run.items(), key=lambda item: _run_order(item[1][0])):
         gains = {
             r["engine"]: r["suction_gain_pct"] for r in rows if r["suction_gain_pct"] is not None
         }

@@ -38,13 +38,23 @@ def test_the_spread_of_a_run_is_its_largest_minus_its_smallest_scored_suction_ga
     assert spreads["pvc_tube_grid-rigid-grid10mm"]["spread_points"] == 8.5
 
 
-def test_the_sentences_name_the_skin_the_grid_step_and_the_two_ends():
+def test_the_sentences_name_the_skin_the_grid_step_and_the_two_ends_softest_first():
     sentences = _bench().spread_sentences(SUMMARY)
     assert sentences == [
-        "Without the skin, PVC grid to 10 mm: the suction gain spreads 8.5 points across 2 "
-        "engines (mujoco 3.0 % to dart 11.5 %).",
         "With a 7900 N/m skin, PVC grid to 10 mm: the suction gain spreads 0.3 points across 2 "
         "engines (mujoco 4.2 % to dart 4.5 %).",
+        "Without the skin, PVC grid to 10 mm: the suction gain spreads 8.5 points across 2 "
+        "engines (mujoco 3.0 % to dart 11.5 %).",
+    ]
+    # by stiffness, not by the run directory's name ("…-20000-…" sorts before "…-7900-…")
+    stiffer = [
+        {**r, "run": r["run"].replace("7900", "20000"), "stiffness_n_per_m": 2e4}
+        for r in SUMMARY["rows"]
+        if r["run"] == "pvc_tube_grid-skin-7900-grid10mm"
+    ]
+    ordered = _bench().spread_sentences({**SUMMARY, "rows": SUMMARY["rows"] + stiffer})
+    assert [s.split(",")[0] for s in ordered] == [
+        "With a 7900 N/m skin", "With a 20000 N/m skin", "Without the skin"
     ]
 
 
