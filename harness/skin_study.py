@@ -174,7 +174,7 @@ def write_study_report(out_dir: Path) -> Path:
         "Gains as the claims score them: `suction_gain_pct` = "
         "100 (A_drag+suction - A_drag) / A_drag (paper: +34 %, Sec. IV-A) and "
         "`drag_gain_pct` = 100 (A_drag - A_none) / A_none. "
-        "Runs: " + ", ".join(f"`{sub}`" for sub in index["runs"].values()) + ".",
+        "Runs: " + ", ".join(f"`{sub}`" for subs in index["runs"].values() for sub in subs) + ".",
         "",
         "Suction gain / drag gain [%] per engine and skin stiffness:",
         "",

@@ -288,3 +288,18 @@ def test_the_readme_quotes_the_whole_reproduction_with_the_skin():
         f"{len(stiff['paper_claims_engines_differ'])}, in {stiff['elapsed_ratio']:.2f} times"
         in text
     )
+
+
+def test_no_skin_stiffness_moves_an_engines_gain_past_two_cell_pairs_nor_to_the_paper():
+    summary = json.loads(
+        (REPO_DIR / "results" / "bench" / "skin_study_paper.json").read_text(encoding="utf-8")
+    )
+    rows = [r for r in summary["rows"] if r["grid_step_m"] == 0.01]
+    assert {r["stiffness_n_per_m"] for r in rows} == {700.0, 2000.0, 7900.0, 2e4, 1e5, None}
+    cell_pair_pct = 1.5  # one mirrored 1 cm cell pair of the ~133 cm² drag region
+    for engine in ("mujoco", "pybullet", "dart", "klampt"):
+        gains = [r["suction_gain_pct"] for r in rows if r["engine"] == engine]
+        assert len(gains) == 6 and max(gains) < 34.0
+        assert (max(gains) - min(gains)) / cell_pair_pct < 2.1, engine
+    text = " ".join(README.split())
+    assert "no engine's gain moves by more than about two cell pairs, and none reaches" in text

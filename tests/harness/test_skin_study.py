@@ -121,6 +121,7 @@ def test_an_engine_with_its_own_grid_step_runs_apart_and_the_report_names_it(
     assert steps[("mujoco", "skin-700")] == 0.04 and steps[("pybullet", "skin-700")] == 0.02
     report = (out / skin_study.REPORT_FILE).read_text()
     assert "| mujoco (40 mm grid) |" in report and "| pybullet (20 mm grid) |" in report
+    assert "Runs: `pvc_tube_grid-skin-700`, `pvc_tube_grid-skin-700-grid20mm`, " in report
 
 
 @pytest.mark.parametrize(
