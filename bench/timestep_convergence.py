@@ -7,11 +7,14 @@ of it (copies of the YAML with only `timing.timestep_s` set, per engine; the clo
 the tendon and the measurement intervals are stated in seconds, so they mean the same at
 either step), and reports per engine, on the trials both steps ran (same condition and
 position; a ray's bisection may sample other radii), how many differ in success and in
-outcome, and the trials' summed wall time at each step. `--timestep-s` compares one step for
-every engine instead of each engine's default. `--skin` runs both with the orifice's skin
-(`hand: {skin: true}`, `contact: stiff`, docs/skin.md), each engine from the step its trials
-take with the skin (`harness.runs.experiments.trial_timestep_s`: the default's, shortened to
-what the skin holds).
+outcome, and the trials' summed wall time at each step. The grid and the rays are also told
+apart: a ray's bisection ends on its region's boundary by construction, so its last trials
+flip with any change; what a ray resolves is its reach, so the rays are compared by how many
+of their last brackets (`bisection_step_m`, 1.25 mm) each reach moves between the steps.
+`--timestep-s` compares one step for every engine instead of each engine's default. `--skin`
+runs both with the orifice's skin (`hand: {skin: true}`, `contact: stiff`, docs/skin.md), each
+engine from the step its trials take with the skin
+(`harness.runs.experiments.trial_timestep_s`: the default's, shortened to what it holds).
 
     .venv/bin/python bench/timestep_convergence.py [--engines mujoco,pybullet,dart,klampt]
         [--timestep-s 0.001] [--skin] [--experiment pvc_tube_grid] [--workers N] [--out DIR]
@@ -37,6 +40,7 @@ from suctionbench.adapters import ENGINES
 from suctionbench.harness.paths import EXPERIMENTS_DIR
 from suctionbench.harness.runs.experiments import trial_timestep_s
 from suctionbench.harness.runs.schema import load_experiment
+from suctionbench.harness.scoring.metrics.regions import bisection_reach_m, bisection_step_m
 
 
 def _tag(steps_s: dict[str, float], skin: bool = False) -> str:
@@ -81,18 +85,55 @@ def run(name: str, steps_s: dict[str, float], workers: int, out: Path, skin: boo
     return run_ci(experiment_file(name, steps_s, out, skin), engines, workers, run_dir)
 
 
+def grid_flips(a, b) -> tuple[int, int]:
+    """(grid trials in both runs, their outcome flips): the dense grid's trials, off the rays."""
+    on_grid = [t[t["ray_angle_deg"].isna()] if "ray_angle_deg" in t.columns else t for t in (a, b)]
+    common, _, outcome = flips(*on_grid)
+    return common, outcome
+
+
+def ray_reach_moves(a, b) -> list[dict]:
+    """Per condition and ray of one engine: the reach at the step and at half of it [m], and
+    the move in brackets of the bisection at the step (None where a run has no reach)."""
+    if "ray_angle_deg" not in a.columns:
+        return []
+    out = []
+    for condition in sorted(set(a["condition"])):
+        rays_a = a[(a["condition"] == condition) & a["ray_angle_deg"].notna()]
+        rays_b = b[(b["condition"] == condition) & b["ray_angle_deg"].notna()]
+        for angle in sorted({float(v) for v in rays_a["ray_angle_deg"]}):
+            reach, reach_half = bisection_reach_m(rays_a, angle), bisection_reach_m(rays_b, angle)
+            step = bisection_step_m(rays_a, angle)
+            moved = None
+            if reach is not None and reach_half is not None and step:
+                moved = round((reach_half - reach) / step, 2)
+            out.append(
+                {"condition": condition, "angle_deg": angle, "reach_m": reach,
+                 "reach_half_step_m": reach_half, "bracket_m": step, "brackets_moved": moved}
+            )  # fmt: skip
+    return out
+
+
 def markdown_table(result: dict) -> str:
     """The `--json` result as the Markdown table docs/skin.md shows (one row per engine)."""
     lines = [
         "| engine | step (ms) | trials | in both runs | success flips | outcome flips | "
+        "grid: in both, outcome flips | rays: reaches moved by 0 / 1 / more brackets | "
         "wall time (s) | at half step (s) |",
-        "|---|---|---|---|---|---|---|---|",
+        "|---|---|---|---|---|---|---|---|---|---|",
     ]
     for r in result["results"]:
         share = 100.0 * r["outcome_flips"] / r["common_trials"] if r["common_trials"] else 0.0
+        grid_share = 100.0 * r["grid_outcome_flips"] / r["grid_common"] if r["grid_common"] else 0.0
+        moved = [abs(m["brackets_moved"]) for m in r["rays"] if m["brackets_moved"] is not None]
+        counts = (
+            sum(m == 0 for m in moved), sum(0 < m <= 1 for m in moved), sum(m > 1 for m in moved)
+        )  # fmt: skip
         lines.append(
             f"| {r['engine']} | {r['timestep_s'] * 1e3:g} | {r['trials']} | "
             f"{r['common_trials']} | {r['success_flips']} | {r['outcome_flips']} ({share:.1f} %) | "
+            f"{r['grid_common']}, {r['grid_outcome_flips']} ({grid_share:.1f} %) | "
+            f"{' / '.join(str(c) for c in counts)} | "
             f"{r['wall_time_s']:.0f} | {r['wall_time_half_step_s']:.0f} |"
         )
     return "\n".join(lines)
@@ -120,6 +161,7 @@ def main() -> int:
     for engine in engines:
         a, b = full[full["engine"] == engine], half[half["engine"] == engine]
         common, success, outcome = flips(a, b)
+        grid_common, grid_outcome = grid_flips(a, b)
         rows.append(
             {
                 "engine": engine,
@@ -130,6 +172,9 @@ def main() -> int:
                 "outcome_flips": outcome,
                 "wall_time_s": float(a["wall_time_s"].sum()),
                 "wall_time_half_step_s": float(b["wall_time_s"].sum()),
+                "grid_common": grid_common,
+                "grid_outcome_flips": grid_outcome,
+                "rays": ray_reach_moves(a, b),
             }
         )
     if args.json:

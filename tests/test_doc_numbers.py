@@ -166,3 +166,19 @@ def test_the_heavy_pad_paragraph_is_the_committed_bench():
     assert f"({100 * min(shares):.0f}-{100 * max(shares):.0f} % of the trials" in doc
     for r in rows.values():  # "halves the trials' time"
         assert 0.3 < r["wall_s_heavy_1ms"] / r["wall_s_silicone_500us"] < 0.6
+
+
+def test_the_skin_timestep_halving_paragraph_is_the_committed_grid_and_ray_split():
+    doc = " ".join((REPO_DIR / "docs" / "skin.md").read_text(encoding="utf-8").split())
+    data = json.loads((BENCH_RESULTS / "timestep_convergence_skin.json").read_text("utf-8"))
+    rows = {r["engine"]: r for r in data["results"]}
+    grid = {e: (r["grid_outcome_flips"], r["grid_common"]) for e, r in rows.items()}
+    assert grid == {"mujoco": (0, 60), "dart": (0, 60), "pybullet": (1, 60), "klampt": (1, 60)}
+    assert "0 of 60 outcomes in MuJoCo and DART and 1 of 60 in PyBullet and Klamp't" in doc
+    moved = {e: [abs(m["brackets_moved"]) for m in r["rays"]] for e, r in rows.items()}
+    assert all(len(m) == 6 for m in moved.values())
+    assert all(max(moved[e]) <= 1 for e in ("mujoco", "dart", "klampt"))
+    assert sorted(moved["pybullet"])[-2:] == [1.0, 2.0]
+    assert "one of PyBullet's six by two (its 12° reach with drag and suction, 96.25" in doc
+    brackets = {m["bracket_m"] for r in rows.values() for m in r["rays"]}
+    assert brackets == {0.00125}
