@@ -303,3 +303,21 @@ def test_no_skin_stiffness_moves_an_engines_gain_past_two_cell_pairs_nor_to_the_
         assert (max(gains) - min(gains)) / cell_pair_pct < 2.1, engine
     text = " ".join(README.split())
     assert "no engine's gain moves by more than about two cell pairs, and none reaches" in text
+
+
+def test_klampts_cost_is_the_committed_one_engine_timings():
+    data = json.loads((REPO_DIR / "results" / "bench" / "timings.json").read_text("utf-8"))
+    cpu = {
+        run["command"].rsplit(" ", 1)[1]: run["cpu_s"]
+        for run in data["runs"]
+        if run["command"].startswith("suctionbench run experiments/pvc_tube_grid.yaml")
+    }
+    assert set(cpu) == {"mujoco", "pybullet", "dart", "klampt"}
+    assert {r["commit"] for r in data["runs"] if "pvc_tube_grid.yaml" in r["command"]} == {
+        "2b0c78c"
+    }
+    text = " ".join(README.split())
+    assert (
+        f"it takes {cpu['klampt'] / cpu['dart']:.1f} times DART's CPU-seconds and "
+        f"{cpu['klampt'] / cpu['mujoco']:.0f} times MuJoCo's" in text
+    )
