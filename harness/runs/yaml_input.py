@@ -153,9 +153,12 @@ class _Replay(yaml.composer.Composer, yaml.constructor.SafeConstructor, yaml.res
         return self._events[self._next - 1]
 
 
-def _line_map(root: yaml.Node | None) -> dict[tuple, int]:
-    """(key path) -> 1-based line, from the YAML node tree (at most `MAX_DEPTH` deep)."""
+def _line_map(root: yaml.Node | None) -> tuple[dict[tuple, int], tuple[tuple, int, int] | None]:
+    """(key path) -> 1-based line, from the YAML node tree (at most `MAX_DEPTH` deep), and the
+    first key given twice in one mapping, as (its path, its line, the first one's line), or
+    None: PyYAML keeps the last without a word, so the first would be read by no one."""
     lines: dict[tuple, int] = {}
+    duplicates: list[tuple[tuple, int, int]] = []
 
     def walk(node, path):
         lines[path] = node.start_mark.line + 1
@@ -163,41 +166,19 @@ def _line_map(root: yaml.Node | None) -> dict[tuple, int]:
             for key, value in node.value:
                 if not isinstance(key, yaml.ScalarNode):  # a list or mapping as a key
                     continue
-                lines[path + (key.value,)] = key.start_mark.line + 1
-                walk(value, path + (key.value,))
-                lines[path + (key.value,)] = key.start_mark.line + 1
+                key_path, line = path + (key.value,), key.start_mark.line + 1
+                if key_path in lines:  # only this mapping writes its keys' paths
+                    duplicates.append((key_path, line, lines[key_path]))
+                lines[key_path] = line
+                walk(value, key_path)
+                lines[key_path] = line
         elif isinstance(node, yaml.SequenceNode):
             for i, item in enumerate(node.value):
                 walk(item, path + (i,))
 
     if root is not None:
         walk(root, ())
-    return lines
-
-
-def _duplicate_key(name: str, root: yaml.Node | None) -> ExperimentError | None:
-    """The first key written twice in one mapping: PyYAML keeps the last without a word, so
-    the first would be read by no one (at most `MAX_DEPTH` deep)."""
-    stack = [(root, ())] if root is not None else []
-    while stack:
-        node, path = stack.pop()
-        if isinstance(node, yaml.MappingNode):
-            seen: dict[str, int] = {}
-            for key, value in node.value:
-                if isinstance(key, yaml.ScalarNode):
-                    line = key.start_mark.line + 1
-                    if key.value in seen:
-                        field = ".".join(str(p) for p in (*path, key.value))
-                        return _fail(
-                            name, line, field,
-                            f"given twice in one mapping (first on line {seen[key.value]}); "
-                            "only one of them would be read",
-                        )  # fmt: skip
-                    seen[key.value] = line
-                    stack.append((value, (*path, key.value)))
-        elif isinstance(node, yaml.SequenceNode):
-            stack.extend((item, (*path, i)) for i, item in enumerate(node.value))
-    return None
+    return lines, (duplicates[0] if duplicates else None)
 
 
 def _unreadable_value(name: str, root: yaml.Node, exc: Exception) -> ExperimentError:
@@ -240,9 +221,14 @@ def read_document(path: Path) -> tuple[Any, dict[tuple, int]]:
     loader = _Replay(check_events(text, name))
     try:
         root = loader.get_single_node()
-        duplicate = _duplicate_key(name, root)
+        lines, duplicate = _line_map(root)
         if duplicate is not None:
-            raise duplicate
+            key_path, line, first_line = duplicate
+            raise _fail(
+                name, line, ".".join(str(p) for p in key_path),
+                f"given twice in one mapping (first on line {first_line}); "
+                "only one of them would be read",
+            )  # fmt: skip
         try:
             data = loader.construct_document(root) if root is not None else None
         except yaml.YAMLError:
@@ -251,4 +237,4 @@ def read_document(path: Path) -> tuple[Any, dict[tuple, int]]:
             raise _unreadable_value(name, root, exc) from None
     except yaml.YAMLError as exc:
         raise _yaml_problem(name, exc) from None
-    return data, _line_map(root)
+    return data, lines
