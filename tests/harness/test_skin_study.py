@@ -142,3 +142,19 @@ def test_bad_skin_study_options_are_one_line_and_exit_2_writing_nothing(
     err = capsys.readouterr().err.strip()
     assert len(err.splitlines()) == 1 and message in err
     assert not out.exists()
+
+
+def test_a_gain_panel_without_points_says_not_run_beside_one_with_them():
+    from suctionbench.harness.scoring.report.fig_skin import draw_gains_vs_stiffness
+
+    rows = pd.DataFrame(
+        {"engine": ["mujoco", "mujoco"], "stiffness_n_per_m": [7900.0, float("inf")],
+         "suction_gain_pct": [1.5, 3.0], "drag_gain_pct": [float("nan"), float("nan")]}
+    )  # fmt: skip
+    fig, note = draw_gains_vs_stiffness(rows)
+    suction, drag = fig.axes
+    assert note == ""
+    assert suction.get_legend() is not None and not [t for t in suction.texts]
+    assert drag.get_legend() is None and [t.get_text() for t in drag.texts] == ["not run"]
+    empty = rows.assign(suction_gain_pct=float("nan"))
+    assert draw_gains_vs_stiffness(empty)[1] == "not run"

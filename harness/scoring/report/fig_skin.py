@@ -21,19 +21,21 @@ def draw_gains_vs_stiffness(rows: pd.DataFrame) -> tuple[Figure, str]:
     (log), one line per engine.
 
     Returns:
-        The figure and a note ("" when at least one point was drawn).
+        The figure and a note ("" when at least one point was drawn); a panel with no point
+        says "not run" itself.
     """
     fig = _new_figure(11.0, 4.5)
     finite = rows[np.isfinite(rows["stiffness_n_per_m"].astype(float))]
     top = float(finite["stiffness_n_per_m"].max()) if len(finite) else 1e5
     rigid_x = RIGID_X_FACTOR * top
-    drawn = 0
+    drawn_in_all = 0
     panels = (
         ("suction_gain_pct", "PVC suction gain [%]", PAPER_SUCTION_GAIN_PCT, "paper (34 %)"),
         ("drag_gain_pct", "PVC drag gain [%]", 0.0, "paper: positive"),
     )
     for i, (column, label, paper_pct, paper_label) in enumerate(panels):
         ax = fig.add_subplot(1, 2, i + 1)
+        drawn = 0
         for engine, group in rows.groupby("engine", sort=True):
             group = group[group[column].notna()]
             k = group["stiffness_n_per_m"].to_numpy(dtype=float)
@@ -55,9 +57,10 @@ def draw_gains_vs_stiffness(rows: pd.DataFrame) -> tuple[Figure, str]:
             ax.legend(fontsize=8)
         else:
             _not_run(ax)
+        drawn_in_all += drawn
     fig.suptitle("PVC tube: the gains against the orifice's skin")
     fig.tight_layout()
-    return fig, "" if drawn else "not run"
+    return fig, "" if drawn_in_all else "not run"
 
 
 __all__ = ["draw_gains_vs_stiffness"]
