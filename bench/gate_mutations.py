@@ -12,10 +12,13 @@ physical change each, and scores every run with ``check --ci`` against
 - ``mu_sandpaper``: the PVC tube with Table I's sandpaper mu instead of acrylic's;
 - ``mu_sandpaper_pinch``: the fixture pinch of Fig. 13 with the same change.
 
-Each must fail ``check --ci`` in the engines run (a required row of MuJoCo, PyBullet or DART
-failing); the script prints, per mutation, the required rows that fail, and writes them to
-``--json`` (the committed record is
-`results/baselines/mutations_ci.json`).
+Each must fail ``check --ci`` in the engines run on a row the physics moves: a required row of
+MuJoCo, PyBullet or DART, or a baseline row, failing. The inputs' fingerprint
+(``baseline.inputs.<experiment>``) fails for every mutation, because every mutation edits the
+experiment's YAML; it says the run is of another experiment, not that the model regressed (a
+regression in the shared code leaves the YAML as it is), so it does not count as caught. The
+script prints, per mutation, the required rows that fail, and writes them to ``--json`` (the
+committed record is `results/baselines/mutations_ci.json`).
 
     .venv/bin/python bench/gate_mutations.py [--out DIR] [--workers N] [--json FILE]
         [--only NAME,...]
@@ -61,6 +64,15 @@ MUTATIONS = {
 }
 """Mutation -> (experiment, the YAML field changed, its value)."""
 
+INPUTS_FINGERPRINT_ROW = "baseline.inputs."
+"""The prefix of the row that fails for any edit of an experiment's inputs (module docstring)."""
+
+
+def caught_by(failing: list[str]) -> list[str]:
+    """The failing rows (``claim@engine``) that a change of the physics moves: every one but
+    the inputs' fingerprint, which any edit of the YAML trips."""
+    return [row for row in failing if not row.startswith(INPUTS_FINGERPRINT_ROW)]
+
 
 def run_mutation(name: str, out: Path, workers: int, baseline: dict) -> dict:
     """Runs one mutation (resuming) and scores it with ``check --ci`` against the baseline
@@ -77,7 +89,7 @@ def run_mutation(name: str, out: Path, workers: int, baseline: dict) -> dict:
         for r in report.blocking()
         if r.engine in REPRODUCE_ENGINES or r.engine == "-"
     ]
-    caught = bool(failing)
+    caught = bool(caught_by(failing))
     explained = [
         r
         for r in report.rows
