@@ -10,7 +10,9 @@ physical change each, and scores every run with ``check --ci`` against
 - ``drag_off``: the object's drag coefficient 1.17 -> 1e-9 (eq. 1: no drag);
 - ``max_force_0.001``: F_max 0.001 N, suction as good as off;
 - ``mu_sandpaper``: the PVC tube with Table I's sandpaper mu instead of acrylic's;
-- ``mu_sandpaper_pinch``: the fixture pinch of Fig. 13 with the same change.
+- ``mu_sandpaper_pinch``: the fixture pinch of Fig. 13 with the same change;
+- ``suction_halved_pinch``: the fixture pinch of Fig. 13 with F_max 1.2 -> 0.6 N (eq. 5), the
+  pump halved where suction holds the object against the pinch's squeeze.
 
 Each must fail ``check --ci`` in the engines run on a row the physics moves: a required row of
 MuJoCo, PyBullet or DART, or a baseline row, failing. The inputs' fingerprint
@@ -61,6 +63,7 @@ MUTATIONS = {
     "max_force_0.001": ("pvc_tube_grid", "pump.max_force_n", 0.001),
     "mu_sandpaper": ("pvc_tube_grid", "object.material", "sandpaper"),
     "mu_sandpaper_pinch": ("triangle_pinch", "object.material", "sandpaper"),
+    "suction_halved_pinch": ("triangle_pinch", "pump.max_force_n", 0.6),
 }
 """Mutation -> (experiment, the YAML field changed, its value)."""
 
