@@ -32,8 +32,9 @@ as a family: a run fails when more rows leave their tolerance than rounding give
 tail at ``FREQUENCY_P_VALUE``, at the rate the held-out members show), or when any row fails
 that rounding cannot explain (a missing claim, changed flags, another engine version). The
 rows within the allowance are still listed, as ``noise``. A change that moves fewer rows than
-the allowance is not told apart from another runner's rounding; the mutations the gate is
-checked on move 9 to 29 rows beyond their tolerance (results/baselines/mutations_ci.json).
+the allowance is not told apart from another runner's rounding; each mutation the gate is
+checked on moves more rows beyond their tolerance than that (results/baselines/mutations_ci.json,
+its counts in results/baselines/README.md).
 
 Why twice the largest deviation: of n runs drawn from the same distribution, the chance that
 an unseen run exceeds the largest of them is 1 / (n + 1), a quarter with three members. The
