@@ -53,5 +53,6 @@ def test_the_baselines_readme_quotes_the_committed_mutation_counts():
     beyond = [m["rows_beyond_tolerance"] for m in mutations]
     assert f"each fail {min(required)} to {max(required)} required rows" in text
     assert f"with {min(beyond)} to {max(beyond)} rows beyond their tolerance" in text
+    assert f"the mutations below move {min(beyond)} to {max(beyond)} rows" in text
     allowance = {m["noise_allowance"] for m in mutations}
     assert re.search(rf"allowance of a one-experiment run is {allowance.pop()}\b", text)
