@@ -4,9 +4,10 @@ engine versions.
 ``suctionbench check RUN --accept`` appends one row per claim × engine of the accepted run to
 `HISTORY_PATH` (`results/history/verdicts.csv`, committed with the baseline): when it was
 accepted, the profile, the harness commit the run was made with, the machine, the contact
-setting, the engine and its version, the claim, its metric, the simulated value, the claim's
-tolerance, the verdict, and whether it was required, its kind of evidence, unstable
-(`harness.scoring.sensitivity`), and a note (why a version is ``unsupported``).
+setting, the orifice's skin (its stiffness in N/m; empty for a pad without it), the engine and
+its version, the claim, its metric, the simulated value, the claim's tolerance, the verdict,
+and whether it was required, its kind of evidence, unstable (`harness.scoring.sensitivity`),
+and a note (why a version is ``unsupported``).
 `read_history` reads it: ``pandas.read_csv`` with the versions kept as text.
 
 `what_moved` compares adjacent versions of one engine in such a table: the claims whose
@@ -41,14 +42,14 @@ __all__ = [
 
 HISTORY_PATH = REPO_DIR / "results" / "history" / "verdicts.csv"
 COLUMNS = (
-    "accepted_utc", "profile", "harness_commit", "machine", "contact", "engine",
+    "accepted_utc", "profile", "harness_commit", "machine", "contact", "skin_n_per_m", "engine",
     "engine_version", "claim", "metric", "simulated", "tolerance", "verdict", "required",
     "evidence", "unstable", "note",
 )  # fmt: skip
 
 
 def _run_facts(report: CheckReport) -> dict[str, dict[str, Any]]:
-    """Experiment -> its harness commit, contact setting and engine versions."""
+    """Experiment -> its harness commit, contact setting, skin and engine versions."""
     out: dict[str, dict[str, Any]] = {}
     for name, data in report.run.experiments.items():
         info = data.info or {}
@@ -60,9 +61,24 @@ def _run_facts(report: CheckReport) -> dict[str, dict[str, Any]]:
         out[name] = {
             "commit": commit + ("+dirty" if git.get("dirty") and commit else ""),
             "contact": experiment.get("contact", "default"),
+            "skin_n_per_m": _skin_n_per_m(experiment),
             "versions": versions,
         }
     return out
+
+
+def _skin_n_per_m(experiment: Mapping[str, Any]) -> float | None:
+    """The skin an experiment's hand carried: its `hand.mechanics` stiffness, else the hand's
+    own (`hand_description/mechanics.yaml`); None without the skin."""
+    hand = experiment.get("hand") if isinstance(experiment.get("hand"), Mapping) else {}
+    if not hand.get("skin"):
+        return None
+    mechanics = hand.get("mechanics") if isinstance(hand.get("mechanics"), Mapping) else {}
+    if "skin_stiffness_n_per_m" in mechanics:
+        return float(mechanics["skin_stiffness_n_per_m"])
+    from suctionbench.harness.model.hand import HandMechanics
+
+    return float(HandMechanics.load().skin_stiffness_n_per_m)
 
 
 def history_rows(
@@ -73,7 +89,10 @@ def history_rows(
     facts = _run_facts(report)
     rows = []
     for r in report.claim_rows():
-        fact = facts.get(r.experiment, {"commit": "", "contact": "default", "versions": {}})
+        fact = facts.get(
+            r.experiment,
+            {"commit": "", "contact": "default", "skin_n_per_m": None, "versions": {}},
+        )
         rows.append(
             {
                 "accepted_utc": accepted_utc,
@@ -81,6 +100,7 @@ def history_rows(
                 "harness_commit": fact["commit"],
                 "machine": machine,
                 "contact": fact["contact"],
+                "skin_n_per_m": fact["skin_n_per_m"],
                 "engine": r.engine,
                 "engine_version": fact["versions"].get(r.engine, ""),
                 "claim": r.claim,
@@ -98,10 +118,21 @@ def history_rows(
 
 
 def append_history(rows: pd.DataFrame, path: str | Path = HISTORY_PATH) -> Path:
-    """Appends `rows` to the history CSV (written with its header when new)."""
+    """Appends `rows` to the history CSV (written with its header when new). A file written
+    before a column was added is rewritten once with it, empty in its old rows, so that the
+    appended rows stay under their own header."""
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     new = not path.is_file() or path.stat().st_size == 0
+    if not new:
+        with path.open(encoding="utf-8") as handle:
+            header = handle.readline().rstrip("\r\n").split(",")
+        if header != list(rows.columns):
+            old = pd.read_csv(path, dtype=str, keep_default_na=False)
+            columns = list(dict.fromkeys([*rows.columns, *old.columns]))
+            old = old.reindex(columns=columns, fill_value="")
+            old.to_csv(path, index=False, lineterminator="\n")
+            rows = rows.reindex(columns=old.columns)
     rows.to_csv(path, mode="a", header=new, index=False, lineterminator="\n")
     return path
 

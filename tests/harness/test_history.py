@@ -103,3 +103,50 @@ def test_a_value_moves_only_beyond_the_ensembles_tolerance_too():
     spread = {"pvc_tube_grid": {"dart": {"suction_gain_pct": 13.3}}}  # 2 x 13.3 = 26.6 > 25
     baseline = {"sensitivity": {"spread_factor": 2.0, "metric_spread": spread}}
     assert what_moved(history, "dart", baseline=baseline).empty
+
+
+def _with_hand(run_dir, hand, contact="stiff"):
+    import json
+
+    info = json.loads((run_dir / "run.json").read_text())
+    info["metadata"] = {"experiment": {"hand": hand, "contact": contact}}
+    (run_dir / "run.json").write_text(json.dumps(info))
+    return run_dir
+
+
+def test_each_row_records_the_skin_its_experiment_ran_with(tmp_path):
+    from suctionbench.harness.model.hand import HandMechanics
+
+    default = HandMechanics.load().skin_stiffness_n_per_m
+    hands = {
+        "own": ({"skin": False}, None),
+        "default": ({"skin": True}, default),
+        "soft": ({"skin": True, "mechanics": {"skin_stiffness_n_per_m": 700.0}}, 700.0),
+    }
+    for name, (hand, expected) in hands.items():
+        run = _with_hand(write_single(tmp_path / name, two_engine_table()), hand)
+        rows = history_rows(check_run(run), machine="test machine", accepted_utc="t")
+        assert set(rows["contact"]) == {"stiff"}
+        skins = set(rows["skin_n_per_m"])
+        assert skins == {expected}, name
+    path = append_history(rows, tmp_path / "verdicts.csv")
+    assert read_history(path)["skin_n_per_m"].tolist() == [700.0] * len(rows)
+
+
+def test_a_history_written_before_the_skin_column_gains_it_empty_in_its_old_rows(tmp_path):
+    rows = _rows(tmp_path, "a", "1.0")
+    path = tmp_path / "verdicts.csv"
+    rows.drop(columns="skin_n_per_m").to_csv(path, index=False, lineterminator="\n")
+    before = path.read_text().splitlines()
+    append_history(rows.assign(skin_n_per_m=7900.0), path)
+    table = read_history(path)
+    assert list(table.columns) == list(COLUMNS)
+    assert len(table) == 2 * len(rows)
+    assert table["skin_n_per_m"].isna().sum() == len(rows)
+    assert (table["skin_n_per_m"].iloc[len(rows) :] == 7900.0).all()
+    import csv
+
+    after = list(csv.reader(path.read_text().splitlines()))
+    column = after[0].index("skin_n_per_m")
+    old_rows = [row[:column] + row[column + 1 :] for row in after[: len(before)]]
+    assert old_rows == list(csv.reader(before))  # the old rows' text, every digit kept
