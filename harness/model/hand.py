@@ -75,6 +75,16 @@ class HandMechanics:
         return cls(**{k: tuple(v) if isinstance(v, list) else v for k, v in fields.items()})
 
 
+def recorded_skin(hand) -> HandMechanics | None:
+    """The mechanics of the skin a recorded experiment's hand carried (`hand` is the
+    experiment's ``hand`` mapping as a run records it: ``skin``, ``mechanics`` overrides),
+    or None when it had no skin."""
+    if not isinstance(hand, dict) or not hand.get("skin"):
+        return None
+    mechanics = hand.get("mechanics")
+    return HandMechanics.load(**(mechanics if isinstance(mechanics, dict) else {}))
+
+
 @lru_cache(maxsize=8)
 def max_tension_n(urdf_path: str, mechanics: HandMechanics) -> float:
     """Tendon tension cap giving `max_pinch_force_n` at a straight finger's orifice (J^T f = tau).

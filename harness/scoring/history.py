@@ -68,17 +68,12 @@ def _run_facts(report: CheckReport) -> dict[str, dict[str, Any]]:
 
 
 def _skin_n_per_m(experiment: Mapping[str, Any]) -> float | None:
-    """The skin an experiment's hand carried: its `hand.mechanics` stiffness, else the hand's
-    own (`hand_description/mechanics.yaml`); None without the skin."""
-    hand = experiment.get("hand") if isinstance(experiment.get("hand"), Mapping) else {}
-    if not hand.get("skin"):
-        return None
-    mechanics = hand.get("mechanics") if isinstance(hand.get("mechanics"), Mapping) else {}
-    if "skin_stiffness_n_per_m" in mechanics:
-        return float(mechanics["skin_stiffness_n_per_m"])
-    from suctionbench.harness.model.hand import HandMechanics
+    """The stiffness of the skin an experiment's hand carried (`recorded_skin`: its
+    `hand.mechanics` overrides on `hand_description/mechanics.yaml`); None without the skin."""
+    from suctionbench.harness.model.hand import recorded_skin
 
-    return float(HandMechanics.load().skin_stiffness_n_per_m)
+    mechanics = recorded_skin(experiment.get("hand"))
+    return None if mechanics is None else float(mechanics.skin_stiffness_n_per_m)
 
 
 def history_rows(

@@ -172,7 +172,7 @@ def _contacts(run: RunData) -> list[str]:
 
 def _skins(run: RunData) -> list[str]:
     """The orifice skins (`hand.skin`, its stiffness) of the run's acquisition experiments."""
-    from suctionbench.harness.model.hand import HandMechanics
+    from suctionbench.harness.model.hand import recorded_skin
 
     found = set()
     for data in run.experiments.values():
@@ -180,11 +180,10 @@ def _skins(run: RunData) -> list[str]:
         experiment = meta.get("experiment") if isinstance(meta, dict) else None
         if not isinstance(experiment, dict) or experiment.get("kind") != "acquisition":
             continue
-        hand = experiment.get("hand") or {}
-        if not hand.get("skin"):
+        mechanics = recorded_skin(experiment.get("hand"))
+        if mechanics is None:
             found.add("none")
             continue
-        mechanics = HandMechanics.load(**(hand.get("mechanics") or {}))
         found.add(
             f"{mechanics.skin_stiffness_n_per_m:g} N/m, damping ratio "
             f"{mechanics.skin_damping_ratio:g}"
